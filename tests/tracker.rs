@@ -1,9 +1,9 @@
 //! The particle tracker (issue #6, item 4) against exact solutions.
 
-use kinspray::ode::{AbmMode, AbmParams, StepControl, StiffnessPolicy};
+use kinspray::ode::AbmParams;
 use kinspray::particles::flow_field::{GasState, StagnationFlow, UniformFlow};
 use kinspray::particles::tracker::{
-    DragModel, Outcome, ParticleProps, TrackerParams, Wall, at_gas_velocity, histograms, inject_on_segment,
+    DragModel, Outcome, ParticleProps, ParticleStart, TrackerParams, Wall, at_gas_state, histograms, inject_on_segment,
     outcome_fractions, track,
 };
 
@@ -12,16 +12,16 @@ fn gas(u: [f64; 2]) -> GasState<2> {
     GasState { density: 1.177, velocity: u, pressure: 101_325.0, temperature: 300.0, viscosity: 1.846e-5 }
 }
 
-fn params(t_max: f64, lower: [f64; 2], upper: [f64; 2]) -> TrackerParams {
+fn start(x: [f64; 2], v: [f64; 2]) -> ParticleStart<2> {
+    ParticleStart { position: x, velocity: v, temperature: 300.0 }
+}
+
+fn params<const D: usize>(t_max: f64, lower: [f64; D], upper: [f64; D]) -> TrackerParams<D> {
     TrackerParams {
         drag: DragModel::Stokes,
-        integrator: AbmParams {
-            order: 4,
-            mode: AbmMode::Pece,
-            control: StepControl::adaptive(1e-12, 1e-10),
-            stiffness: StiffnessPolicy::Detect,
-            ..Default::default()
-        },
+        thermal: None,
+        trajectories: None,
+        integrator: AbmParams::adaptive(1e-12, 1e-10),
         t_max,
         domain_lower: lower,
         domain_upper: upper,
@@ -40,7 +40,7 @@ fn stokes_relaxation_hits_the_wall_as_the_exact_solution_does() {
     // Wall x = X from (X, 1) down to (X, -1): tangent (0, -1), normal (+1, 0)... fluid on the left
     // of a->b must face the particle (x < X): from (X, -1) up to (X, 1) gives normal (-1, 0).
     let walls = vec![Wall { a: [x_wall, -1.0], b: [x_wall, 1.0], tag: "target".into() }];
-    let r = track(&field, &walls, p, &[[0.0, 0.0, 0.0, 0.0]], params(1.0, [-1.0, -1.0], [1.0, 1.0])).unwrap();
+    let r = track(&field, &walls, p, &[start([0.0, 0.0], [0.0, 0.0])], params(1.0, [-1.0, -1.0], [1.0, 1.0])).unwrap();
     assert_eq!(r.outcomes[0], Outcome::Hit { wall: 0 });
     let hit = &r.impacts[0];
     let t = hit.time;
@@ -64,7 +64,7 @@ fn stagnation_flow_impacts_only_above_the_critical_stokes_number() {
         let tau = st / strain;
         let d = (18.0 * 1.846e-5 * tau / 2500.0f64).sqrt();
         let p = ParticleProps { diameter: d, density: 2500.0 };
-        let starts = at_gas_velocity(&field, &[[0.01, 0.01], [-0.02, 0.01]]);
+        let starts = at_gas_state(&field, &[[0.01, 0.01], [-0.02, 0.01]]).unwrap();
         // 40 relaxation times of the flow: below St = 1/4 the particle creeps towards y = 0 without reaching it.
         let r = track(&field, &walls, p, &starts, params(40.0 / strain, [-100.0, -1.0], [100.0, 1.0])).unwrap();
         for o in &r.outcomes {
@@ -84,7 +84,7 @@ fn a_segment_is_missed_beyond_its_ends_and_statistics_add_up() {
         (points[9][0] - 1.5).abs() < 1e-15 && (points[0][0] + 0.5).abs() < 1e-15,
         "first ten evenly spaced, ends included"
     );
-    let starts = at_gas_velocity(&field, &points);
+    let starts = at_gas_state(&field, &points).unwrap();
     let p = ParticleProps { diameter: 5e-6, density: 2500.0 };
     let r = track(&field, &walls, p, &starts, params(1.0, [-2.0, -0.5], [2.0, 1.0])).unwrap();
     for (pt, o) in points.iter().zip(&r.outcomes) {
@@ -98,8 +98,10 @@ fn a_segment_is_missed_beyond_its_ends_and_statistics_add_up() {
     assert_eq!(h.counts.len(), 10);
     assert_eq!(h.counts.iter().sum::<u64>() as usize, r.impacts.len());
     assert!(h.mean_normal_velocity.iter().zip(&h.counts).all(|(v, c)| *c == 0 || (v - 5.0).abs() < 1e-9));
-    let (hit, left, trapped, failed) = outcome_fractions(&r.outcomes, 1);
-    assert!((hit[0] + left + trapped + failed - 1.0).abs() < 1e-12 && trapped == 0.0 && failed == 0.0);
+    let f = outcome_fractions(&r.outcomes, 1);
+    assert!(
+        (f.hit[0] + f.left_domain + f.trapped + f.failed - 1.0).abs() < 1e-12 && f.trapped == 0.0 && f.failed == 0.0
+    );
     assert!(h.to_csv().lines().count() == 11);
 }
 
@@ -109,7 +111,7 @@ fn results_are_bitwise_independent_of_the_thread_count() {
     let field = StagnationFlow { base: gas([0.0, 0.0]), strain_rate: strain, gamma: 1.4, r_gas: 287.05 };
     let walls = vec![Wall { a: [-100.0, 0.0], b: [100.0, 0.0], tag: "plate".into() }];
     let p = ParticleProps { diameter: 30e-6, density: 2500.0 }; // St = a tau = 0.68 > 1/4: they hit
-    let starts = at_gas_velocity(&field, &inject_on_segment([-0.05, 0.02], [0.05, 0.02], 500, 10, 7));
+    let starts = at_gas_state(&field, &inject_on_segment([-0.05, 0.02], [0.05, 0.02], 500, 10, 7)).unwrap();
     let run = |n: usize| {
         rayon::ThreadPoolBuilder::new()
             .num_threads(n)
@@ -146,7 +148,7 @@ fn particle_in_linear_shear_follows_the_exact_trajectory() {
     let vx0 = shear * y0;
     let x_wall = 0.08;
     let walls = vec![Wall { a: [x_wall, -1.0], b: [x_wall, 1.0], tag: "wall".into() }];
-    let r = track(&field, &walls, p, &[[0.0, y0, vx0, kick]], params(1.0, [-1.0, -1.0], [1.0, 1.0])).unwrap();
+    let r = track(&field, &walls, p, &[start([0.0, y0], [vx0, kick])], params(1.0, [-1.0, -1.0], [1.0, 1.0])).unwrap();
     assert_eq!(r.outcomes[0], Outcome::Hit { wall: 0 });
     let hit = &r.impacts[0];
     let t = hit.time;

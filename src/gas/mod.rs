@@ -1,5 +1,8 @@
-//! Gas properties: transport laws and rarefaction measures (SI).
+//! Gas properties: the ideal-gas thermodynamics, transport laws and
+//! rarefaction measures (SI).
 //!
+//! * [`IdealGas`]: $\gamma$ and $R$ as parameters; checked state functions,
+//!   isentropic and normal-shock relations.
 //! * [`ViscosityLaw`]: [`ConstantViscosity`], [`Sutherland`] (with the Mack
 //!   low-temperature correction as an option), [`Keyes`] (air and nitrogen
 //!   constants), [`PowerLaw`]; each with $d\mu/dT$ by automatic differentiation.
@@ -7,8 +10,10 @@
 //! * [`mean_free_path`] $\lambda = (\mu/p)\sqrt{\pi R T/2}$ and the particle
 //!   [`knudsen`], [`reynolds`], [`mach`] numbers.
 
+mod ideal_gas;
 mod viscosity;
 
+pub use ideal_gas::{GasError, IdealGas, NormalShock};
 pub use viscosity::{ConstantViscosity, Keyes, PowerLaw, Sutherland, ViscosityLaw};
 
 use crate::real::Real;

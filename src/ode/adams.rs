@@ -118,6 +118,14 @@ pub struct AbmParams {
     pub event_tol: f64,
 }
 
+impl AbmParams {
+    /// The default method (ABM4 PECE, stiffness detection) with adaptive steps
+    /// at tolerances `atol`, `rtol`.
+    pub fn adaptive(atol: f64, rtol: f64) -> Self {
+        Self { control: StepControl::adaptive(atol, rtol), ..Default::default() }
+    }
+}
+
 impl Default for AbmParams {
     fn default() -> Self {
         Self {

@@ -134,6 +134,9 @@ impl AdamsBatch {
 
     /// Integrates every system to `t_end` (or its first event); returns the
     /// summed counters. Systems run in parallel on the current rayon pool.
+    /// Systems that reached an earlier end time continue from it (with their
+    /// history), so a run can be split into segments; stopped and failed
+    /// systems stay as they are.
     pub fn integrate<B: BatchSystem>(&mut self, sys: &B, t_end: f64) -> AbmStats {
         assert_eq!(sys.dim(), self.n, "batch system size");
         let (n, method, ne) = (self.n, self.method, sys.n_events());
@@ -155,7 +158,7 @@ impl AdamsBatch {
                 || (Workspace::new(n, ne), AbmStats::default()),
                 |(mut ws, mut stats),
                  (i, (((((((((t, h), y), y_prev), hist_t), hist_f), count), last), run), outcome))| {
-                    if matches!(outcome, BatchOutcome::Pending) {
+                    if matches!(outcome, BatchOutcome::Pending | BatchOutcome::Reached) {
                         let mut v = View { t, h, y, y_prev, hist_t, hist_f, count, last_startup: last, stiff_run: run };
                         let mut one = One { sys, i };
                         let mut ev = One { sys, i };

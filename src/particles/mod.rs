@@ -1,6 +1,6 @@
-//! Particle physics: drag and heat-transfer laws and the gas flow fields
-//! particles fly through (the tracker, wall impacts and statistics are issue
-//! #6's next stage).
+//! Particle physics: drag and heat-transfer laws, the gas flow fields
+//! particles fly through, and the Lagrangian tracker with wall impacts,
+//! statistics and sampled trajectories.
 //!
 //! Drag enters the equation of motion through the Stokes correction factor
 //! $f = C_D\,Re/24$: $\mathbf F = 3\pi\mu d\,f\,(\mathbf u - \mathbf v)$, which stays

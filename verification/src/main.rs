@@ -4,6 +4,7 @@
 //! kinspray-verify list                    # the studies
 //! kinspray-verify run advection [--json]  # one study, markdown or JSON lines
 //! kinspray-verify report                  # every study -> docs/verification/
+//! kinspray-verify report --only a,b        # those studies' pages (index rows kept)
 //! ```
 //!
 //! `--quick` runs the fast subsets that the test suite asserts.
@@ -50,6 +51,9 @@ enum Command {
         /// The fast subsets only.
         #[arg(long)]
         quick: bool,
+        /// Run only these studies (comma-separated); the index keeps the other rows.
+        #[arg(long, value_delimiter = ',')]
+        only: Vec<String>,
     },
 }
 
@@ -85,7 +89,13 @@ fn main() -> ExitCode {
                 out.results.iter().all(|r| r.passes())
             }),
         },
-        Command::Report { out, quick } => report::write_all(&out, quick),
+        Command::Report { out, quick, only } => {
+            if let Some(bad) = only.iter().find(|n| studies::all().iter().all(|s| s.name != n.as_str())) {
+                Err(format!("unknown study `{bad}` (see `kinspray-verify list`)"))
+            } else {
+                report::write_all(&out, quick, &only)
+            }
+        }
     };
     match result {
         Ok(true) => ExitCode::SUCCESS,

@@ -3,11 +3,11 @@
 
 use crate::studies::ExtraPlot;
 use kinspray::gas::{Keyes, R_AIR, Sutherland, ViscosityLaw};
-use kinspray::ode::{AbmMode, AbmParams, StepControl, StiffnessPolicy};
+use kinspray::ode::{AbmParams, StepControl, StiffnessPolicy};
 use kinspray::particles::drag::{CunninghamConstants, Epstein};
-use kinspray::particles::flow_field::{GasState, NozzleJet, StagnationFlow, UniformFlow};
+use kinspray::particles::flow_field::{FlowField, GasState, NozzleJet, StagnationFlow, UniformFlow};
 use kinspray::particles::tracker::{
-    DragModel, Outcome, ParticleProps, TrackerParams, Wall, at_gas_velocity, inject_on_segment, track,
+    DragModel, Outcome, ParticleProps, ParticleStart, TrackerParams, Wall, at_gas_state, inject_on_segment, track,
 };
 use kinspray::verify::ConvergenceResult;
 use serde_json::{Value, json};
@@ -19,13 +19,7 @@ fn air(u: [f64; 2]) -> GasState<2> {
 }
 
 fn adaptive(tol: f64) -> AbmParams {
-    AbmParams {
-        order: 4,
-        mode: AbmMode::Pece,
-        control: StepControl::adaptive(tol, tol),
-        stiffness: StiffnessPolicy::Detect,
-        ..Default::default()
-    }
+    AbmParams::adaptive(tol, tol)
 }
 
 /// The aerosol-deposition nozzle (ad-process.md) with a model jet.
@@ -39,14 +33,27 @@ fn substrate() -> Vec<Wall> {
     vec![Wall { a: [10e-3, -3.75e-3], b: [10e-3, 3.75e-3], tag: "substrate".into() }]
 }
 
-/// Runs `n` particles of diameter `d` through the AD nozzle and jet; returns
-/// (mean normal impact velocity, hit fraction, particle-steps, wall time).
-pub fn nozzle_run<V: ViscosityLaw>(viscosity: V, drag: DragModel, d: f64, n: usize) -> (f64, f64, u64, f64) {
-    let field = ad_nozzle(viscosity);
+/// Runs `n` particles of diameter `d` through the AD nozzle and jet (exact, or
+/// tabulated on 2048 nodes per side); returns (mean normal impact velocity, hit
+/// fraction, particle-steps, wall time).
+pub fn nozzle_run<V: ViscosityLaw>(
+    viscosity: V,
+    drag: DragModel,
+    d: f64,
+    n: usize,
+    tabulated: bool,
+) -> (f64, f64, u64, f64) {
+    let exact = ad_nozzle(viscosity);
+    if tabulated { run_through(&exact.tabulate(2048), drag, d, n) } else { run_through(&exact, drag, d, n) }
+}
+
+fn run_through<F: FlowField<2>>(field: &F, drag: DragModel, d: f64, n: usize) -> (f64, f64, u64, f64) {
     let points = inject_on_segment([-4.8e-3, 0.0], [-4.8e-3, 2.4e-3], n, 10.min(n), 2021);
-    let starts = at_gas_velocity(&field, &points);
+    let starts = at_gas_state(field, &points).expect("injection inside the nozzle");
     let params = TrackerParams {
         drag,
+        thermal: None,
+        trajectories: None,
         integrator: adaptive(1e-6),
         t_max: 1e-3,
         domain_lower: [-5e-3, -10e-3],
@@ -54,7 +61,7 @@ pub fn nozzle_run<V: ViscosityLaw>(viscosity: V, drag: DragModel, d: f64, n: usi
     };
     let t0 = Instant::now();
     let r =
-        track(&field, &substrate(), ParticleProps { diameter: d, density: 3950.0 }, &starts, params).expect("tracking");
+        track(field, &substrate(), ParticleProps { diameter: d, density: 3950.0 }, &starts, params).expect("tracking");
     let wall = t0.elapsed().as_secs_f64();
     let hits = r.impacts.len() as f64;
     let mean_vn = if hits > 0.0 { r.impacts.iter().map(|i| i.normal_velocity).sum::<f64>() / hits } else { f64::NAN };
@@ -77,6 +84,8 @@ pub fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
         let dt = tau / (10.0 * 2f64.powi(k));
         let params = TrackerParams {
             drag: DragModel::Stokes,
+            thermal: None,
+            trajectories: None,
             integrator: AbmParams {
                 control: StepControl::Fixed { h: dt },
                 stiffness: StiffnessPolicy::Ignore,
@@ -86,7 +95,14 @@ pub fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
             domain_lower: [-1.0, -1.0],
             domain_upper: [1.0, 1.0],
         };
-        let r = track(&field, &walls, p, &[[0.0, 0.0, 0.0, 0.0]], params).expect("tracking");
+        let r = track(
+            &field,
+            &walls,
+            p,
+            &[ParticleStart { position: [0.0, 0.0], velocity: [0.0, 0.0], temperature: 300.0 }],
+            params,
+        )
+        .expect("tracking");
         let hit = &r.impacts[0];
         let exact = 10.0 * (1.0 - (-hit.time / tau).exp());
         h.push(dt);
@@ -120,9 +136,11 @@ pub fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
     for st in [0.05, 0.1, 0.15, 0.2, 0.23, 0.245, 0.255, 0.27, 0.3, 0.4, 0.6, 1.0, 2.0] {
         let tau = st / strain;
         let d = (18.0 * 1.846e-5 * tau / 2500.0f64).sqrt();
-        let starts = at_gas_velocity(&sf, &inject_on_segment([-0.05, 0.01], [0.05, 0.01], 64, 64, 1));
+        let starts = at_gas_state(&sf, &inject_on_segment([-0.05, 0.01], [0.05, 0.01], 64, 64, 1)).expect("inside");
         let params = TrackerParams {
             drag: DragModel::Stokes,
+            thermal: None,
+            trajectories: None,
             integrator: adaptive(1e-9),
             t_max: 40.0 / strain,
             domain_lower: [-100.0, -1.0],
@@ -153,11 +171,11 @@ pub fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
     for d_um in [0.25, 0.5, 0.75, 1.0, 2.0] {
         let d = d_um * 1e-6;
         let vals = [
-            nozzle_run(Keyes::AIR, DragModel::Henderson, d, 256).0,
-            nozzle_run(Keyes::AIR, DragModel::Loth, d, 256).0,
-            nozzle_run(Sutherland::AIR, DragModel::Loth, d, 256).0,
-            nozzle_run(Keyes::AIR, DragModel::Cunningham(CunninghamConstants::DAVIES), d, 256).0,
-            nozzle_run(Keyes::AIR, DragModel::Epstein(Epstein::DIFFUSE), d, 256).0,
+            nozzle_run(Keyes::AIR, DragModel::Henderson, d, 256, false).0,
+            nozzle_run(Keyes::AIR, DragModel::Loth, d, 256, false).0,
+            nozzle_run(Sutherland::AIR, DragModel::Loth, d, 256, false).0,
+            nozzle_run(Keyes::AIR, DragModel::Cunningham(CunninghamConstants::DAVIES), d, 256, false).0,
+            nozzle_run(Keyes::AIR, DragModel::Epstein(Epstein::DIFFUSE), d, 256, false).0,
         ];
         let _ = writeln!(md, "| {d_um} | {} |", vals.iter().map(|v| format!("{v:.1}")).collect::<Vec<_>>().join(" | "));
         for (k, v) in vals.iter().enumerate() {
@@ -174,10 +192,18 @@ pub fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
     });
     md.push_str("\n![nozzle](particles-analytic-nozzle.svg)\n");
     // (d) Scale: 2^20 particles, 1 um, Loth drag, Keyes viscosity, on 1 and 2 threads.
-    md.push_str("\n## Scale: 2^20 particles through the nozzle and jet\n\n1 um alumina, Loth drag, Keyes viscosity, ABM4 PECE at tolerance 1e-6, one run per thread count (wall time on this machine; see docs/performance.md).\n\n| threads | wall time (s) | particle-steps | particle-steps/s | hit fraction |\n|---:|---:|---:|---:|---:|\n");
+    // The tabulated field against the exact one (4096 particles): same statistics to the tolerance.
+    let (v_exact, f_exact, _, _) = nozzle_run(Keyes::AIR, DragModel::Loth, 1e-6, 4096, false);
+    let (v_tab, f_tab, _, _) = nozzle_run(Keyes::AIR, DragModel::Loth, 1e-6, 4096, true);
+    md.push_str("\n## Scale: 2^20 particles through the nozzle and jet\n\n1 um alumina, Loth drag, Keyes viscosity, ABM4 PECE at tolerance 1e-6, through the field tabulated on 2048 nodes per side (`NozzleJet::tabulate`; fourth-order table, relative error 1e-11). ");
+    let _ = writeln!(
+        md,
+        "On 4096 particles the exact and the tabulated field give mean impact velocities {v_exact:.4} and {v_tab:.4} m/s and hit fractions {f_exact:.4} and {f_tab:.4}. One run per thread count (wall time on this machine; see docs/performance.md).\n\n| threads | wall time (s) | particle-steps | particle-steps/s | hit fraction |\n|---:|---:|---:|---:|---:|"
+    );
+    rows.push(json!({"kind": "tabulation", "particles": 4096, "mean_normal_velocity_exact": v_exact, "mean_normal_velocity_tabulated": v_tab, "hit_fraction_exact": f_exact, "hit_fraction_tabulated": f_tab}));
     for threads in [1usize, 2] {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("thread pool");
-        let (_, frac, steps, wall) = pool.install(|| nozzle_run(Keyes::AIR, DragModel::Loth, 1e-6, 1 << 20));
+        let (_, frac, steps, wall) = pool.install(|| nozzle_run(Keyes::AIR, DragModel::Loth, 1e-6, 1 << 20, true));
         let _ = writeln!(md, "| {threads} | {wall:.1} | {steps} | {:.3e} | {frac:.4} |", steps as f64 / wall);
         rows.push(json!({"kind": "scale", "particles": 1u64 << 20, "threads": threads, "wall_time": wall, "particle_steps": steps, "hit_fraction": frac}));
     }

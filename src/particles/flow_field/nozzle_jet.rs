@@ -1,126 +1,12 @@
-//! Gas flow fields that particles fly through.
-//!
-//! A [`FlowField`] gives the gas state at a point and time, or `None` outside
-//! the field. Analytic fields, for verification and for scenes that need only
-//! estimates:
-//!
-//! * [`UniformFlow`];
-//! * [`LinearShear`], $\mathbf u = (G y, 0)$;
-//! * [`StagnationFlow`], plane stagnation-point flow against the wall $y = 0$,
-//!   $\mathbf u = (a x, -a y)$ (Hiemenz inviscid outer flow);
-//! * [`NozzleJet`]: a quasi-1-D isentropic converging slit nozzle (subsonic
-//!   branch of the area–Mach relation, choked at the throat) feeding a model
-//!   free jet that spreads linearly at a given half-angle and expands
-//!   isentropically (supersonic branch) until it reaches the back pressure,
-//!   then holds that state. The model has no shocks: it underestimates the
-//!   over-expansion of a real under-expanded plume (which reaches Mach ≈ 10 in
-//!   the aerosol-deposition CFD) and is meant only as the cheapest fidelity
-//!   level.
+//! The quasi-1-D nozzle feeding a model free jet, exact and tabulated.
 //!
 //! Isentropic relations: $T_0/T = 1 + \tfrac{\gamma-1}{2}M^2$,
 //! $p_0/p = (T_0/T)^{\gamma/(\gamma-1)}$,
 //! $A/A^* = \frac1M\big[\tfrac{2}{\gamma+1}(1 + \tfrac{\gamma-1}{2}M^2)\big]^{\frac{\gamma+1}{2(\gamma-1)}}$
 //! (NACA Report 1135, 1953).
 
+use super::{FlowField, GasState};
 use crate::gas::ViscosityLaw;
-
-/// The gas state at a point (SI).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct GasState<const D: usize> {
-    /// Density (kg/m³).
-    pub density: f64,
-    /// Velocity (m/s).
-    pub velocity: [f64; D],
-    /// Pressure (Pa).
-    pub pressure: f64,
-    /// Temperature (K).
-    pub temperature: f64,
-    /// Dynamic viscosity (Pa s).
-    pub viscosity: f64,
-}
-
-/// A gas flow field.
-pub trait FlowField<const D: usize>: Sync {
-    /// The state at `x` (m) and `t` (s), or `None` outside the field.
-    fn state(&self, x: &[f64; D], t: f64) -> Option<GasState<D>>;
-    /// Ratio of specific heats.
-    fn gamma(&self) -> f64;
-    /// Specific gas constant (J/(kg K)).
-    fn gas_constant(&self) -> f64;
-}
-
-/// A uniform state everywhere.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct UniformFlow<const D: usize> {
-    /// The state.
-    pub state: GasState<D>,
-    /// $\gamma$.
-    pub gamma: f64,
-    /// $R$ (J/(kg K)).
-    pub r_gas: f64,
-}
-
-impl<const D: usize> FlowField<D> for UniformFlow<D> {
-    fn state(&self, _x: &[f64; D], _t: f64) -> Option<GasState<D>> {
-        Some(self.state)
-    }
-    fn gamma(&self) -> f64 {
-        self.gamma
-    }
-    fn gas_constant(&self) -> f64 {
-        self.r_gas
-    }
-}
-
-/// Linear shear $\mathbf u = (G y, 0)$ with otherwise uniform properties.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct LinearShear {
-    /// The state at $y = 0$ (its velocity is ignored).
-    pub base: GasState<2>,
-    /// Shear rate $G$ (1/s).
-    pub shear_rate: f64,
-    /// $\gamma$.
-    pub gamma: f64,
-    /// $R$ (J/(kg K)).
-    pub r_gas: f64,
-}
-
-impl FlowField<2> for LinearShear {
-    fn state(&self, x: &[f64; 2], _t: f64) -> Option<GasState<2>> {
-        Some(GasState { velocity: [self.shear_rate * x[1], 0.0], ..self.base })
-    }
-    fn gamma(&self) -> f64 {
-        self.gamma
-    }
-    fn gas_constant(&self) -> f64 {
-        self.r_gas
-    }
-}
-
-/// Plane stagnation-point flow $\mathbf u = (a x, -a y)$ above the wall $y = 0$.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct StagnationFlow {
-    /// Thermodynamic state (its velocity is ignored).
-    pub base: GasState<2>,
-    /// Strain rate $a$ (1/s).
-    pub strain_rate: f64,
-    /// $\gamma$.
-    pub gamma: f64,
-    /// $R$ (J/(kg K)).
-    pub r_gas: f64,
-}
-
-impl FlowField<2> for StagnationFlow {
-    fn state(&self, x: &[f64; 2], _t: f64) -> Option<GasState<2>> {
-        (x[1] >= 0.0).then(|| GasState { velocity: [self.strain_rate * x[0], -self.strain_rate * x[1]], ..self.base })
-    }
-    fn gamma(&self) -> f64 {
-        self.gamma
-    }
-    fn gas_constant(&self) -> f64 {
-        self.r_gas
-    }
-}
 
 /// $A/A^*$ at Mach `m`.
 pub fn area_ratio(m: f64, gamma: f64) -> f64 {
@@ -272,10 +158,114 @@ impl<V: ViscosityLaw> FlowField<2> for NozzleJet<V> {
     }
 }
 
+impl<V: ViscosityLaw> NozzleJet<V> {
+    /// Distance from the throat at which the jet reaches the back pressure (m).
+    pub fn expansion_length(&self) -> f64 {
+        let ar = area_ratio(self.fully_expanded_mach(), self.gamma);
+        self.throat_half_height * (ar - 1.0) / self.spread_angle_deg.to_radians().tan()
+    }
+
+    /// The same field tabulated on `nodes` ≥ 4 points per side of the throat,
+    /// interpolated by cubic Lagrange polynomials in $\xi = \sqrt{|x|/\ell}$
+    /// ($\ell$ the nozzle length or the expansion length). The state is
+    /// analytic in $\xi$ (near the sonic throat $M - 1 \propto \sqrt{|x|}$), so
+    /// the table converges at fourth order and costs one square root and a
+    /// few multiplications per evaluation instead of a Newton inversion of the
+    /// area–Mach relation.
+    pub fn tabulate(&self, nodes: usize) -> TabulatedNozzleJet {
+        let n = nodes.max(4);
+        let x_e = self.expansion_length();
+        let row = |x: f64| {
+            let g = self.at_mach(self.mach(x));
+            [g.density, g.velocity[0], g.pressure, g.temperature, g.viscosity]
+        };
+        let node = |j: usize| (j as f64 / (n - 1) as f64).powi(2);
+        TabulatedNozzleJet {
+            nozzle_length: self.nozzle_length,
+            inlet_half_height: self.inlet_half_height,
+            throat_half_height: self.throat_half_height,
+            tan_spread: self.spread_angle_deg.to_radians().tan(),
+            expansion_length: x_e,
+            gamma: self.gamma,
+            r_gas: self.r_gas,
+            nozzle: (0..n).map(|j| row(-self.nozzle_length * node(j))).collect(),
+            jet: (0..n).map(|j| row(x_e * node(j))).collect(),
+            expanded: row(x_e * 2.0 + 1.0),
+        }
+    }
+}
+
+/// A [`NozzleJet`] tabulated by [`NozzleJet::tabulate`].
+#[derive(Clone, Debug)]
+pub struct TabulatedNozzleJet {
+    nozzle_length: f64,
+    inlet_half_height: f64,
+    throat_half_height: f64,
+    tan_spread: f64,
+    expansion_length: f64,
+    gamma: f64,
+    r_gas: f64,
+    nozzle: Vec<[f64; 5]>,
+    jet: Vec<[f64; 5]>,
+    expanded: [f64; 5],
+}
+
+fn cubic(table: &[[f64; 5]], xi: f64) -> [f64; 5] {
+    let n = table.len();
+    let s = xi.clamp(0.0, 1.0) * (n - 1) as f64;
+    let j0 = (s.floor() as usize).saturating_sub(1).min(n - 4);
+    let r = s - j0 as f64;
+    // Lagrange weights on the nodes j0..j0+3 at local coordinate r.
+    let w = [
+        -(r - 1.0) * (r - 2.0) * (r - 3.0) / 6.0,
+        r * (r - 2.0) * (r - 3.0) / 2.0,
+        -r * (r - 1.0) * (r - 3.0) / 2.0,
+        r * (r - 1.0) * (r - 2.0) / 6.0,
+    ];
+    std::array::from_fn(|k| {
+        w[0] * table[j0][k] + w[1] * table[j0 + 1][k] + w[2] * table[j0 + 2][k] + w[3] * table[j0 + 3][k]
+    })
+}
+
+impl TabulatedNozzleJet {
+    /// Half-height of the nozzle or jet at `x` (m).
+    pub fn half_height(&self, x: f64) -> f64 {
+        if x <= 0.0 {
+            let s = (x + self.nozzle_length) / self.nozzle_length;
+            self.inlet_half_height + (self.throat_half_height - self.inlet_half_height) * s
+        } else {
+            self.throat_half_height + x * self.tan_spread
+        }
+    }
+}
+
+impl FlowField<2> for TabulatedNozzleJet {
+    fn state(&self, x: &[f64; 2], _t: f64) -> Option<GasState<2>> {
+        if x[0] < -self.nozzle_length || x[1].abs() > self.half_height(x[0]) {
+            return None;
+        }
+        let v = if x[0] <= 0.0 {
+            cubic(&self.nozzle, (-x[0] / self.nozzle_length).sqrt())
+        } else if x[0] < self.expansion_length {
+            cubic(&self.jet, (x[0] / self.expansion_length).sqrt())
+        } else {
+            self.expanded
+        };
+        Some(GasState { density: v[0], velocity: [v[1], 0.0], pressure: v[2], temperature: v[3], viscosity: v[4] })
+    }
+    fn gamma(&self) -> f64 {
+        self.gamma
+    }
+    fn gas_constant(&self) -> f64 {
+        self.r_gas
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::gas::{Keyes, R_AIR};
+    use crate::particles::flow_field::FlowField;
 
     #[test]
     fn area_mach_relation_matches_naca_1135() {
@@ -301,5 +291,31 @@ mod tests {
         let far = nj.state(&[20e-3, 0.0], 0.0).unwrap();
         assert!((far.pressure - 133.0).abs() < 1e-6 && far.temperature < 60.0);
         assert!(nj.state(&[-1e-3, 2.0e-3], 0.0).is_none(), "outside the nozzle wall");
+    }
+
+    /// The table converges at fourth order to the exact field (ratio of the
+    /// maximum relative velocity error between 64 and 128, 128 and 256 nodes ≈ 16).
+    #[test]
+    fn tabulated_nozzle_converges_at_fourth_order() {
+        let nj = NozzleJet::aerosol_deposition(Keyes::AIR);
+        let err = |nodes: usize| {
+            let tab = nj.tabulate(nodes);
+            let mut e: f64 = 0.0;
+            for i in 0..4000 {
+                let x =
+                    -nj.nozzle_length + (i as f64 + 0.37) / 4000.0 * (nj.nozzle_length + 1.2 * nj.expansion_length());
+                let (a, b) = (nj.state(&[x, 0.0], 0.0).unwrap(), tab.state(&[x, 0.0], 0.0).unwrap());
+                e = e.max((a.velocity[0] - b.velocity[0]).abs() / a.velocity[0]);
+                e = e
+                    .max((a.density - b.density).abs() / a.density)
+                    .max((a.viscosity - b.viscosity).abs() / a.viscosity);
+            }
+            e
+        };
+        let (e1, e2, e3) = (err(64), err(128), err(256));
+        let (p1, p2) = ((e1 / e2).log2(), (e2 / e3).log2());
+        assert!(p1 > 3.7 && p2 > 3.7, "orders {p1} {p2} (errors {e1:e} {e2:e} {e3:e})");
+        assert!(err(2048) < 1e-10, "{}", err(2048));
+        assert!(nj.tabulate(64).state(&[-1e-3, 2.0e-3], 0.0).is_none());
     }
 }

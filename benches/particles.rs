@@ -1,0 +1,63 @@
+//! Particle tracking throughput through the analytic aerosol-deposition nozzle
+//! and model jet: field evaluations per second (exact and tabulated) and
+//! particle-steps per second for 2^12 alumina particles of 1 µm (Loth drag,
+//! Keyes viscosity, ABM4 PECE at tolerance 1e-6) on one and two threads.
+//! Criterion's throughput is in evaluations or particle-steps ("elements/s").
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use kinspray::gas::Keyes;
+use kinspray::ode::AbmParams;
+use kinspray::particles::flow_field::{FlowField, NozzleJet};
+use kinspray::particles::tracker::{
+    DragModel, ParticleProps, TrackerParams, Wall, at_gas_state, inject_on_segment, track,
+};
+use std::hint::black_box;
+use std::time::Duration;
+
+fn params() -> TrackerParams<2> {
+    TrackerParams {
+        drag: DragModel::Loth,
+        thermal: None,
+        integrator: AbmParams::adaptive(1e-6, 1e-6),
+        t_max: 1e-3,
+        domain_lower: [-5e-3, -10e-3],
+        domain_upper: [12e-3, 10e-3],
+        trajectories: None,
+    }
+}
+
+fn benches(c: &mut Criterion) {
+    let exact = NozzleJet::aerosol_deposition(Keyes::AIR);
+    let table = exact.tabulate(2048);
+    let points: Vec<[f64; 2]> = (0..1000).map(|i| [-4.8e-3 + 14e-3 * i as f64 / 1000.0, 1e-5]).collect();
+    let mut g = c.benchmark_group("nozzle_field");
+    g.sample_size(20).warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_secs(2));
+    g.throughput(Throughput::Elements(points.len() as u64));
+    g.bench_function("exact", |b| b.iter(|| points.iter().filter_map(|p| exact.state(black_box(p), 0.0)).count()));
+    g.bench_function("tabulated", |b| b.iter(|| points.iter().filter_map(|p| table.state(black_box(p), 0.0)).count()));
+    g.finish();
+
+    let walls = vec![Wall { a: [10e-3, -3.75e-3], b: [10e-3, 3.75e-3], tag: "substrate".into() }];
+    let particle = ParticleProps { diameter: 1e-6, density: 3950.0 };
+    let pts = inject_on_segment([-4.8e-3, 0.0], [-4.8e-3, 2.4e-3], 1 << 12, 10, 2021);
+    let starts = at_gas_state(&exact, &pts).expect("inside the nozzle");
+    let mut g = c.benchmark_group("track_nozzle_2^12");
+    g.sample_size(10).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(5));
+    for threads in [1usize, 2] {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool");
+        let steps = track(&exact, &walls, particle, &starts, params()).expect("track").stats.steps;
+        g.throughput(Throughput::Elements(steps));
+        g.bench_function(format!("exact/{threads} threads"), |b| {
+            b.iter(|| pool.install(|| track(&exact, &walls, particle, &starts, params()).expect("track")))
+        });
+        let steps = track(&table, &walls, particle, &starts, params()).expect("track").stats.steps;
+        g.throughput(Throughput::Elements(steps));
+        g.bench_function(format!("tabulated/{threads} threads"), |b| {
+            b.iter(|| pool.install(|| track(&table, &walls, particle, &starts, params()).expect("track")))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(particle_benches, benches);
+criterion_main!(particle_benches);

@@ -1,0 +1,156 @@
+//! Gas flow fields that particles fly through.
+//!
+//! A [`FlowField`] gives the gas state at a point and time, or `None` outside
+//! the field. Analytic fields, for verification and for scenes that need only
+//! estimates:
+//!
+//! * [`UniformFlow`];
+//! * [`LinearShear`], $\mathbf u = (G y, 0)$;
+//! * [`StagnationFlow`], plane stagnation-point flow against the wall $y = 0$,
+//!   $\mathbf u = (a x, -a y)$ (Hiemenz inviscid outer flow);
+//! * [`AxisymmetricStagnationFlow`], $\mathbf u = (a x, a y, -2 a z)$ against the
+//!   wall $z = 0$ (3-D);
+//! * [`NozzleJet`]: a quasi-1-D isentropic converging slit nozzle (subsonic
+//!   branch of the area–Mach relation, choked at the throat) feeding a model
+//!   free jet that spreads linearly at a given half-angle and expands
+//!   isentropically (supersonic branch) until it reaches the back pressure,
+//!   then holds that state. The model has no shocks: it underestimates the
+//!   over-expansion of a real under-expanded plume (which reaches Mach ≈ 10 in
+//!   the aerosol-deposition CFD) and is meant only as the cheapest fidelity
+//!   level.
+//!
+//! Isentropic relations: $T_0/T = 1 + \tfrac{\gamma-1}{2}M^2$,
+//! $p_0/p = (T_0/T)^{\gamma/(\gamma-1)}$,
+//! $A/A^* = \frac1M\big[\tfrac{2}{\gamma+1}(1 + \tfrac{\gamma-1}{2}M^2)\big]^{\frac{\gamma+1}{2(\gamma-1)}}$
+//! (NACA Report 1135, 1953).
+
+mod nozzle_jet;
+
+pub use nozzle_jet::{NozzleJet, TabulatedNozzleJet, area_ratio, mach_from_area_ratio};
+
+/// The gas state at a point (SI).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GasState<const D: usize> {
+    /// Density (kg/m³).
+    pub density: f64,
+    /// Velocity (m/s).
+    pub velocity: [f64; D],
+    /// Pressure (Pa).
+    pub pressure: f64,
+    /// Temperature (K).
+    pub temperature: f64,
+    /// Dynamic viscosity (Pa s).
+    pub viscosity: f64,
+}
+
+/// A gas flow field.
+pub trait FlowField<const D: usize>: Sync {
+    /// The state at `x` (m) and `t` (s), or `None` outside the field.
+    fn state(&self, x: &[f64; D], t: f64) -> Option<GasState<D>>;
+    /// Ratio of specific heats.
+    fn gamma(&self) -> f64;
+    /// Specific gas constant (J/(kg K)).
+    fn gas_constant(&self) -> f64;
+}
+
+/// A uniform state everywhere.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UniformFlow<const D: usize> {
+    /// The state.
+    pub state: GasState<D>,
+    /// $\gamma$.
+    pub gamma: f64,
+    /// $R$ (J/(kg K)).
+    pub r_gas: f64,
+}
+
+impl<const D: usize> FlowField<D> for UniformFlow<D> {
+    fn state(&self, _x: &[f64; D], _t: f64) -> Option<GasState<D>> {
+        Some(self.state)
+    }
+    fn gamma(&self) -> f64 {
+        self.gamma
+    }
+    fn gas_constant(&self) -> f64 {
+        self.r_gas
+    }
+}
+
+/// Linear shear $\mathbf u = (G y, 0)$ with otherwise uniform properties.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinearShear {
+    /// The state at $y = 0$ (its velocity is ignored).
+    pub base: GasState<2>,
+    /// Shear rate $G$ (1/s).
+    pub shear_rate: f64,
+    /// $\gamma$.
+    pub gamma: f64,
+    /// $R$ (J/(kg K)).
+    pub r_gas: f64,
+}
+
+impl FlowField<2> for LinearShear {
+    fn state(&self, x: &[f64; 2], _t: f64) -> Option<GasState<2>> {
+        Some(GasState { velocity: [self.shear_rate * x[1], 0.0], ..self.base })
+    }
+    fn gamma(&self) -> f64 {
+        self.gamma
+    }
+    fn gas_constant(&self) -> f64 {
+        self.r_gas
+    }
+}
+
+/// Plane stagnation-point flow $\mathbf u = (a x, -a y)$ above the wall $y = 0$.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StagnationFlow {
+    /// Thermodynamic state (its velocity is ignored).
+    pub base: GasState<2>,
+    /// Strain rate $a$ (1/s).
+    pub strain_rate: f64,
+    /// $\gamma$.
+    pub gamma: f64,
+    /// $R$ (J/(kg K)).
+    pub r_gas: f64,
+}
+
+impl FlowField<2> for StagnationFlow {
+    fn state(&self, x: &[f64; 2], _t: f64) -> Option<GasState<2>> {
+        (x[1] >= 0.0).then(|| GasState { velocity: [self.strain_rate * x[0], -self.strain_rate * x[1]], ..self.base })
+    }
+    fn gamma(&self) -> f64 {
+        self.gamma
+    }
+    fn gas_constant(&self) -> f64 {
+        self.r_gas
+    }
+}
+
+/// Axisymmetric stagnation-point flow $\mathbf u = (a x, a y, -2 a z)$ above
+/// the wall $z = 0$ (Homann's inviscid outer flow); on the axis a Stokes
+/// particle obeys $\tau \ddot z + \dot z + 2 a z = 0$ and reaches the wall only
+/// for $St = a\tau > 1/8$.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AxisymmetricStagnationFlow {
+    /// Thermodynamic state (its velocity is ignored).
+    pub base: GasState<3>,
+    /// Strain rate $a$ (1/s).
+    pub strain_rate: f64,
+    /// $\gamma$.
+    pub gamma: f64,
+    /// $R$ (J/(kg K)).
+    pub r_gas: f64,
+}
+
+impl FlowField<3> for AxisymmetricStagnationFlow {
+    fn state(&self, x: &[f64; 3], _t: f64) -> Option<GasState<3>> {
+        let a = self.strain_rate;
+        (x[2] >= 0.0).then(|| GasState { velocity: [a * x[0], a * x[1], -2.0 * a * x[2]], ..self.base })
+    }
+    fn gamma(&self) -> f64 {
+        self.gamma
+    }
+    fn gas_constant(&self) -> f64 {
+        self.r_gas
+    }
+}

@@ -1,0 +1,448 @@
+//! The Lagrangian particle tracker, in 2-D and 3-D.
+//!
+//! A spherical particle of diameter $d$, density $\rho_p$ and specific heat
+//! $c_p$ in a gas flow field obeys (one-way coupling)
+//!
+//! $$\dot{\mathbf x} = \mathbf v,\qquad
+//! \dot{\mathbf v} = \frac{18\mu f}{\rho_p d^2}(\mathbf u - \mathbf v),\qquad
+//! \dot T_p = \frac{6\,Nu\,k}{\rho_p c_p d^2}(T - T_p),$$
+//!
+//! with the drag law's Stokes correction factor $f(Re, M, Kn, T_p/T)$ and the
+//! heat-transfer law's Nusselt number $Nu(Re, M, Kn, Pr)$ from the local gas
+//! state, and the gas conductivity $k = \mu c_{p,g}/Pr$,
+//! $c_{p,g} = \gamma R/(\gamma - 1)$. The temperature equation is solved only
+//! when a [`ThermalModel`] is given (a scene that needs only impact velocities
+//! does not pay for it); it drives the particle towards the static gas
+//! temperature (the recovery temperature of a fast particle is not modelled).
+//! Outside the field the particle flies ballistically.
+//!
+//! Every particle is one system of an [`AdamsBatch`], so runs are
+//! parallel and bitwise independent of the thread count. Walls are tagged
+//! [`Surface`]s (segments in 2-D, planes and polygons in 3-D); a crossing from
+//! the fluid side, located by the integrator's event search, is an impact. A
+//! domain box stops particles that leave it; $t_{\max}$ marks the rest as trapped.
+
+mod injection;
+mod statistics;
+mod surfaces;
+mod trajectory;
+
+pub use injection::{at_gas_state, inject_on_segment};
+pub use statistics::{OutcomeFractions, WallHistogram, histograms, outcome_fractions};
+pub use surfaces::{Plane, Polygon, PolygonError, Surface, Surface3d, Wall};
+pub use trajectory::{Trajectory, TrajectorySampling, trajectories_csv};
+
+use super::drag::{
+    CunninghamConstants, DragInput, DragLaw, Epstein, Henderson, Loth, SchillerNaumann, Stokes, StokesCunningham,
+};
+use super::flow_field::FlowField;
+use super::heat::{CarlsonHoglund, HeatTransferLaw, RanzMarshall};
+use crate::gas::mean_free_path;
+use crate::ode::{AbmParams, AbmStats, AdamsBatch, BatchOutcome, BatchSystem, OdeError};
+use serde::{Deserialize, Serialize};
+
+/// The drag law of a run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum DragModel {
+    /// Stokes.
+    Stokes,
+    /// Schiller–Naumann.
+    SchillerNaumann,
+    /// Stokes–Cunningham.
+    Cunningham(CunninghamConstants),
+    /// Epstein.
+    Epstein(Epstein),
+    /// Henderson (1976).
+    Henderson,
+    /// Loth (2008).
+    Loth,
+}
+
+impl DragModel {
+    /// The Stokes correction factor $f$.
+    pub fn factor(&self, s: &DragInput<f64>) -> f64 {
+        match self {
+            DragModel::Stokes => Stokes.stokes_factor(s),
+            DragModel::SchillerNaumann => SchillerNaumann.stokes_factor(s),
+            DragModel::Cunningham(c) => StokesCunningham(*c).stokes_factor(s),
+            DragModel::Epstein(e) => e.stokes_factor(s),
+            DragModel::Henderson => Henderson.stokes_factor(s),
+            DragModel::Loth => Loth.stokes_factor(s),
+        }
+    }
+}
+
+/// The heat-transfer law of a run.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum HeatModel {
+    /// Ranz–Marshall (continuum).
+    RanzMarshall,
+    /// Carlson–Hoglund (rarefied, compressible).
+    CarlsonHoglund,
+}
+
+impl HeatModel {
+    /// The Nusselt number at Prandtl number `pr`.
+    pub fn nusselt(&self, s: &DragInput<f64>, pr: f64) -> f64 {
+        match self {
+            HeatModel::RanzMarshall => RanzMarshall.nusselt(s, pr),
+            HeatModel::CarlsonHoglund => CarlsonHoglund.nusselt(s, pr),
+        }
+    }
+}
+
+/// Particle heating: the heat-transfer law, the gas Prandtl number and the
+/// particle's specific heat.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ThermalModel {
+    /// Heat-transfer law.
+    pub law: HeatModel,
+    /// Gas Prandtl number (0.71 for air near room temperature).
+    pub prandtl: f64,
+    /// Particle specific heat (J/(kg K)).
+    pub specific_heat: f64,
+}
+
+/// Particle properties.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ParticleProps {
+    /// Diameter (m).
+    pub diameter: f64,
+    /// Material density (kg/m³).
+    pub density: f64,
+}
+
+/// A particle's start state (SI).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ParticleStart<const D: usize> {
+    /// Position (m).
+    #[serde(with = "serde_arrays")]
+    pub position: [f64; D],
+    /// Velocity (m/s).
+    #[serde(with = "serde_arrays")]
+    pub velocity: [f64; D],
+    /// Temperature (K; used only with a [`ThermalModel`]).
+    pub temperature: f64,
+}
+
+mod serde_arrays {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+    pub fn serialize<S: Serializer, const D: usize>(a: &[f64; D], s: S) -> Result<S::Ok, S::Error> {
+        a.as_slice().serialize(s)
+    }
+    pub fn deserialize<'de, De: Deserializer<'de>, const D: usize>(d: De) -> Result<[f64; D], De::Error> {
+        let v = Vec::<f64>::deserialize(d)?;
+        v.try_into().map_err(|v: Vec<f64>| serde::de::Error::invalid_length(v.len(), &"D values"))
+    }
+}
+
+/// Settings of a tracking run.
+#[derive(Clone, Copy, Debug)]
+pub struct TrackerParams<const D: usize> {
+    /// Drag law.
+    pub drag: DragModel,
+    /// Heating (`None`: the temperature is not tracked).
+    pub thermal: Option<ThermalModel>,
+    /// Integrator settings (order, mode, tolerances, stiffness guard).
+    pub integrator: AbmParams,
+    /// Time limit (s): particles still flying are trapped.
+    pub t_max: f64,
+    /// Lower corner of the domain box (m).
+    pub domain_lower: [f64; D],
+    /// Upper corner of the domain box (m).
+    pub domain_upper: [f64; D],
+    /// Trajectories to record (`None`: impact records only).
+    pub trajectories: Option<TrajectorySampling>,
+}
+
+/// Errors of a tracking run (invalid input names the field).
+#[derive(Debug, thiserror::Error)]
+pub enum TrackerError {
+    /// An invalid parameter.
+    #[error("invalid tracker parameter `{field}`: {reason}")]
+    InvalidParameter {
+        /// The field.
+        field: &'static str,
+        /// Why.
+        reason: String,
+    },
+    /// A start point outside the flow field.
+    #[error("start point {index} at {position:?} m lies outside the flow field")]
+    OutsideField {
+        /// Particle index.
+        index: usize,
+        /// Position (m).
+        position: Vec<f64>,
+    },
+    /// The integrator rejected its settings.
+    #[error(transparent)]
+    Ode(#[from] OdeError),
+}
+
+/// One particle's impact on a surface.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ImpactRecord {
+    /// Particle index.
+    pub particle: usize,
+    /// Surface index.
+    pub wall: usize,
+    /// Surface tag.
+    pub tag: String,
+    /// Impact point (m).
+    pub point: Vec<f64>,
+    /// Position along the surface's first axis from its origin (m).
+    pub position: f64,
+    /// Position along the second axis (m; 0 in 2-D).
+    pub position2: f64,
+    /// Normal velocity towards the surface (m/s, ≥ 0).
+    pub normal_velocity: f64,
+    /// Tangential velocity along the first axis (m/s).
+    pub tangential_velocity: f64,
+    /// Tangential velocity along the second axis (m/s; 0 in 2-D).
+    pub tangential_velocity2: f64,
+    /// Angle between the velocity and the surface normal (degrees; 0 = head-on).
+    pub angle_deg: f64,
+    /// Time of impact (s).
+    pub time: f64,
+    /// Particle diameter (m).
+    pub diameter: f64,
+    /// Particle temperature at impact (K; with a [`ThermalModel`]).
+    pub temperature: Option<f64>,
+}
+
+/// How a particle's flight ended.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Outcome {
+    /// Hit surface `wall`.
+    Hit {
+        /// Surface index.
+        wall: usize,
+    },
+    /// Left the domain box.
+    LeftDomain,
+    /// Still flying at the time limit.
+    Trapped,
+    /// The integration failed (message with time and cause).
+    Failed(String),
+}
+
+/// The result of a run.
+#[derive(Clone, Debug)]
+pub struct TrackResult {
+    /// Outcome per particle.
+    pub outcomes: Vec<Outcome>,
+    /// Impact records, in particle order.
+    pub impacts: Vec<ImpactRecord>,
+    /// Sampled trajectories (empty unless asked for).
+    pub trajectories: Vec<Trajectory>,
+    /// Summed integrator counters (main run).
+    pub stats: AbmStats,
+}
+
+struct System<'a, const D: usize, F, S> {
+    field: &'a F,
+    surfaces: &'a [S],
+    particle: ParticleProps,
+    p: TrackerParams<D>,
+}
+
+impl<const D: usize, F: FlowField<D>, S: Surface<D>> System<'_, D, F, S> {
+    fn dim(&self) -> usize {
+        2 * D + usize::from(self.p.thermal.is_some())
+    }
+}
+
+impl<const D: usize, F: FlowField<D>, S: Surface<D>> BatchSystem for System<'_, D, F, S> {
+    fn dim(&self) -> usize {
+        System::dim(self)
+    }
+    fn rhs(&self, _i: usize, t: f64, y: &[f64], dy: &mut [f64]) {
+        dy[..D].copy_from_slice(&y[D..2 * D]);
+        let x: [f64; D] = std::array::from_fn(|k| y[k]);
+        let Some(g) = self.field.state(&x, t) else {
+            dy[D..].fill(0.0);
+            return;
+        };
+        let d = self.particle.diameter;
+        let rel: [f64; D] = std::array::from_fn(|k| g.velocity[k] - y[D + k]);
+        let du = rel.iter().map(|r| r * r).sum::<f64>().sqrt();
+        let gamma = self.field.gamma();
+        let r = self.field.gas_constant();
+        let tp = if self.p.thermal.is_some() { y[2 * D] } else { g.temperature };
+        let input = DragInput {
+            re: g.density * du * d / g.viscosity,
+            mach: du / (gamma * r * g.temperature).sqrt(),
+            kn: mean_free_path(g.viscosity, g.pressure, r, g.temperature) / d,
+            gamma,
+            wall_temperature_ratio: tp / g.temperature,
+        };
+        let k = 18.0 * g.viscosity * self.p.drag.factor(&input) / (self.particle.density * d * d);
+        for j in 0..D {
+            dy[D + j] = k * rel[j];
+        }
+        if let Some(th) = &self.p.thermal {
+            let conductivity = g.viscosity * gamma * r / ((gamma - 1.0) * th.prandtl);
+            let nu = th.law.nusselt(&input, th.prandtl);
+            dy[2 * D] =
+                6.0 * nu * conductivity * (g.temperature - tp) / (self.particle.density * th.specific_heat * d * d);
+        }
+    }
+    fn n_events(&self) -> usize {
+        self.surfaces.len() + 2 * D
+    }
+    fn events(&self, _i: usize, _t: f64, y: &[f64], g: &mut [f64]) {
+        let n = self.surfaces.len();
+        for (k, w) in self.surfaces.iter().enumerate() {
+            g[k] = w.signed_distance(y);
+        }
+        let (lo, hi) = (self.p.domain_lower, self.p.domain_upper);
+        for j in 0..D {
+            g[n + 2 * j] = y[j] - lo[j];
+            g[n + 2 * j + 1] = hi[j] - y[j];
+        }
+    }
+    fn event_direction(&self, _k: usize) -> i8 {
+        -1
+    }
+    fn accept_event(&self, _i: usize, k: usize, _t: f64, y: &[f64]) -> bool {
+        self.surfaces.get(k).is_none_or(|w| w.covers(y))
+    }
+}
+
+fn check(ok: bool, field: &'static str, reason: impl FnOnce() -> String) -> Result<(), TrackerError> {
+    if ok { Ok(()) } else { Err(TrackerError::InvalidParameter { field, reason: reason() }) }
+}
+
+fn validate<const D: usize>(particle: &ParticleProps, p: &TrackerParams<D>) -> Result<(), TrackerError> {
+    let pos = |v: f64| v > 0.0 && v.is_finite();
+    check(pos(particle.diameter), "particle.diameter", || format!("{} m must be positive", particle.diameter))?;
+    check(pos(particle.density), "particle.density", || format!("{} kg/m^3 must be positive", particle.density))?;
+    check(pos(p.t_max), "t_max", || format!("{} s must be positive", p.t_max))?;
+    for j in 0..D {
+        check(p.domain_lower[j] < p.domain_upper[j], "domain_upper", || {
+            format!("{:?} must exceed domain_lower {:?} in every direction", p.domain_upper, p.domain_lower)
+        })?;
+    }
+    if let Some(th) = &p.thermal {
+        check(pos(th.prandtl), "thermal.prandtl", || format!("{} must be positive", th.prandtl))?;
+        check(pos(th.specific_heat), "thermal.specific_heat", || {
+            format!("{} J/(kg K) must be positive", th.specific_heat)
+        })?;
+    }
+    if let Some(s) = &p.trajectories {
+        check(s.every >= 1, "trajectories.every", || "must be at least 1".into())?;
+        check(pos(s.interval), "trajectories.interval", || format!("{} s must be positive", s.interval))?;
+    }
+    Ok(())
+}
+
+fn flat<const D: usize>(starts: &[ParticleStart<D>], thermal: bool) -> Vec<f64> {
+    let mut y = Vec::with_capacity(starts.len() * (2 * D + 1));
+    for s in starts {
+        y.extend_from_slice(&s.position);
+        y.extend_from_slice(&s.velocity);
+        if thermal {
+            y.push(s.temperature);
+        }
+    }
+    y
+}
+
+/// Tracks particles from `starts` to their outcomes through `field`, with
+/// tagged `surfaces`.
+pub fn track<const D: usize, F: FlowField<D>, S: Surface<D>>(
+    field: &F,
+    surfaces: &[S],
+    particle: ParticleProps,
+    starts: &[ParticleStart<D>],
+    params: TrackerParams<D>,
+) -> Result<TrackResult, TrackerError> {
+    validate(&particle, &params)?;
+    let thermal = params.thermal.is_some();
+    let sys = System { field, surfaces, particle, p: params };
+    let n = sys.dim();
+    let m = starts.len();
+    let mut batch = AdamsBatch::new(n, params.integrator, vec![0.0; m], flat(starts, thermal))?;
+    let stats = batch.integrate(&sys, params.t_max);
+    let mut outcomes = Vec::with_capacity(m);
+    let mut impacts = Vec::new();
+    for (i, o) in batch.outcome.iter().enumerate() {
+        let y = &batch.y[n * i..n * (i + 1)];
+        outcomes.push(match o {
+            BatchOutcome::Event { index, t } if *index < surfaces.len() => {
+                impacts.push(impact(&surfaces[*index], i, *index, *t, y, particle.diameter, thermal));
+                Outcome::Hit { wall: *index }
+            }
+            BatchOutcome::Event { .. } => Outcome::LeftDomain,
+            BatchOutcome::Reached => Outcome::Trapped,
+            BatchOutcome::Failed(e) => Outcome::Failed(e.clone()),
+            BatchOutcome::Pending => Outcome::Failed("not integrated".into()),
+        });
+    }
+    let trajectories = match params.trajectories {
+        Some(s) => sample(&sys, starts, s, thermal)?,
+        None => Vec::new(),
+    };
+    Ok(TrackResult { outcomes, impacts, trajectories, stats })
+}
+
+fn impact<const D: usize, S: Surface<D>>(
+    w: &S,
+    particle: usize,
+    wall: usize,
+    time: f64,
+    y: &[f64],
+    diameter: f64,
+    thermal: bool,
+) -> ImpactRecord {
+    let (nrm, [e1, e2]) = (w.normal(), w.axes());
+    let v = &y[D..2 * D];
+    let comp = |a: &[f64; D]| a.iter().zip(v).map(|(a, b)| a * b).sum::<f64>();
+    let (vn, vt, vt2) = (-comp(&nrm), comp(&e1), comp(&e2));
+    let [position, position2] = w.coordinates(y);
+    ImpactRecord {
+        particle,
+        wall,
+        tag: w.tag().into(),
+        point: y[..D].to_vec(),
+        position,
+        position2,
+        normal_velocity: vn,
+        tangential_velocity: vt,
+        tangential_velocity2: vt2,
+        angle_deg: vt.hypot(vt2).atan2(vn).to_degrees(),
+        time,
+        diameter,
+        temperature: thermal.then(|| y[2 * D]),
+    }
+}
+
+fn sample<const D: usize, F: FlowField<D>, S: Surface<D>>(
+    sys: &System<'_, D, F, S>,
+    starts: &[ParticleStart<D>],
+    s: TrajectorySampling,
+    thermal: bool,
+) -> Result<Vec<Trajectory>, TrackerError> {
+    let n = sys.dim();
+    let picked: Vec<ParticleStart<D>> = starts.iter().step_by(s.every).copied().collect();
+    let y0 = flat(&picked, thermal);
+    let mut out: Vec<Trajectory> = (0..picked.len())
+        .map(|j| Trajectory { particle: j * s.every, times: vec![0.0], states: y0[n * j..n * (j + 1)].to_vec() })
+        .collect();
+    let mut batch = AdamsBatch::new(n, sys.p.integrator, vec![0.0; picked.len()], y0)?;
+    let mut t = 0.0;
+    let mut active = vec![true; picked.len()];
+    while t < sys.p.t_max && active.iter().any(|a| *a) {
+        t = (t + s.interval).min(sys.p.t_max);
+        batch.integrate(sys, t);
+        for (j, tr) in out.iter_mut().enumerate() {
+            if !active[j] {
+                continue;
+            }
+            tr.times.push(batch.t[j]);
+            tr.states.extend_from_slice(&batch.y[n * j..n * (j + 1)]);
+            active[j] = matches!(batch.outcome[j], BatchOutcome::Reached) && batch.t[j] < sys.p.t_max;
+        }
+    }
+    Ok(out)
+}
