@@ -15,9 +15,11 @@
 
 mod advection;
 mod burgers;
+mod euler;
 
 pub use advection::LinearAdvection;
 pub use burgers::Burgers;
+pub use euler::{Euler, Primitive, RoeAverage, WaveSpeedEstimate, guermond_popov_max_speed, tangents};
 
 use crate::real::Real;
 use thiserror::Error;

@@ -9,18 +9,38 @@
 //!   \mathbf u_m, \mathbf n)$ along a vector of any length (an averaged metric
 //!   term) for the flux-differencing (split-form) volume integral.
 //!
-//! Scalar fluxes here: [`Central`], [`Rusanov`] (local Lax–Friedrichs),
-//! [`Upwind`] (Murman–Roe upwinding for scalar laws) and
-//! [`BurgersEntropyConservative`]. The Euler flux family (HLL, HLLC, Roe,
-//! exact Godunov, entropy-conservative) implements the same traits.
+//! For any law: [`Central`], [`Rusanov`] (local Lax–Friedrichs with the law's
+//! own wave speed). Scalar laws: [`Upwind`] (Murman–Roe) and
+//! [`BurgersEntropyConservative`]. The Euler equations: [`LocalLaxFriedrichs`]
+//! (choice of wave-speed estimate, the guaranteed Guermond–Popov bound among
+//! them), [`Hll`], [`Hlle`], [`Hllc`], [`Roe`] (scale-invariant Harten–Hyman
+//! fix), [`ExactGodunov`] (on [`ExactRiemannSolver`], Toro ch. 4) and
+//! [`Ranocha`] (entropy-conservative, kinetic-energy-preserving two-point flux).
+//! Which to pick when: `docs/theory/riemann.md`.
 
 mod central;
 mod entropy_conservative;
+mod exact;
+mod godunov;
+mod hll;
+mod hllc;
+mod hlle;
+mod lax_friedrichs;
+mod ranocha;
+mod roe;
 mod rusanov;
 mod upwind;
 
 pub use central::Central;
 pub use entropy_conservative::BurgersEntropyConservative;
+pub use exact::{ExactRiemannSolver, RiemannError, RiemannSolution, RiemannState, StarState, Wave};
+pub use godunov::ExactGodunov;
+pub use hll::Hll;
+pub use hllc::Hllc;
+pub use hlle::Hlle;
+pub use lax_friedrichs::LocalLaxFriedrichs;
+pub use ranocha::{Ranocha, ln_mean};
+pub use roe::Roe;
 pub use rusanov::Rusanov;
 pub use upwind::Upwind;
 
