@@ -87,3 +87,13 @@ fn burgers_mms_1d_and_2d_p1_to_p4() {
         }
     }
 }
+
+/// Degree 0 is the first-order upwind finite-volume scheme: order 1 (−0.2) in
+/// L1 and L2, 1 − 0.5 in L∞, in 1-D and 2-D.
+#[test]
+fn advection_degree_0_is_first_order() {
+    let c = MeshSpec::Cartesian(vec![64, 128, 256]);
+    assert_orders(&scalar_convergence::<1>(ScalarCase::Advection, 0, &c).unwrap());
+    let c = MeshSpec::Cartesian(vec![32, 64, 128]);
+    assert_orders(&scalar_convergence::<2>(ScalarCase::Advection, 0, &c).unwrap());
+}

@@ -173,7 +173,7 @@ fn setup_errors_name_the_tag() {
     let err = Dg::new(&mesh, law, Upwind, WeakForm, bcs, p).err().unwrap();
     assert!(err.to_string().contains("`inlet`"), "{err}");
     let bcs = BoundaryConditions::new().with_all(mesh.boundary_tags(), || Extrapolation);
-    let err = Dg::new(&mesh, law, Upwind, WeakForm, bcs, DgParams { degree: 0, ..p }).err().unwrap();
+    let err = Dg::new(&mesh, law, Upwind, WeakForm, bcs, DgParams { degree: 16, ..p }).err().unwrap();
     assert!(matches!(err, DgError::InvalidParameter { field: "degree", .. }));
 }
 

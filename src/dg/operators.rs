@@ -26,16 +26,23 @@ pub struct DgOperators {
 }
 
 impl DgOperators {
-    /// Operators for degree `degree` (1 to [`MAX_DEGREE`]).
+    /// Operators for degree `degree` (0 to [`MAX_DEGREE`]). Degree 0 is the
+    /// first-order finite-volume (Godunov-type) scheme: one node at the
+    /// element centre with weight 2, no volume term, and both faces lifted
+    /// with $1/w_0 = 1/2$, so $\dot u = -(F^*_{R} - F^*_{L})/h$ in 1-D.
     pub fn new(degree: usize) -> Result<Self, DgError> {
-        if !(1..=MAX_DEGREE).contains(&degree) {
+        if degree > MAX_DEGREE {
             return Err(DgError::InvalidParameter {
                 field: "degree",
-                reason: format!("{degree} is outside 1..={MAX_DEGREE}"),
+                reason: format!("{degree} is outside 0..={MAX_DEGREE}"),
             });
         }
         let n = degree + 1;
-        let rule = gauss_lobatto(n)?;
+        let rule = if degree == 0 {
+            crate::quadrature::gauss_legendre(1)?
+        } else {
+            gauss_lobatto(n)?
+        };
         let basis = LagrangeBasis::new(&rule.nodes)?;
         let d = basis.differentiation_matrix();
         let w = &rule.weights;
@@ -98,7 +105,10 @@ mod tests {
                 assert!(s.abs() < 1e-11, "p={p} i={i}: {s}");
             }
         }
-        assert!(DgOperators::new(0).is_err());
+        // Degree 0: no volume term, one centre node lifted with 1/2 from both faces.
+        let op = DgOperators::new(0).unwrap();
+        assert_eq!((op.n(), op.nodes.clone(), op.d_weak.clone(), op.d_split.clone()), (1, vec![0.0], vec![0.0], vec![0.0]));
+        assert_eq!(op.inv_w_boundary, 0.5);
         assert!(DgOperators::new(16).is_err());
     }
 }

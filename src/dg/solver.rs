@@ -20,7 +20,7 @@ pub enum Parallelism {
 /// Settings of a DG discretisation.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DgParams {
-    /// Polynomial degree $N$ (1 to [`super::MAX_DEGREE`]).
+    /// Polynomial degree $N$ (0 to [`super::MAX_DEGREE`]; 0 is first-order finite volume).
     pub degree: usize,
     /// Serial or parallel evaluation.
     pub parallelism: Parallelism,

@@ -83,7 +83,29 @@ impl<const D: usize> MeshGeometry<D> {
         let mut dx = vec![vec![vec![0.0; nn]; D]; D]; // dx[j][n] = D_j X_n
         let mut tmp = vec![0.0; nn];
         let mut tmp2 = vec![0.0; nn];
-        for e in 0..ne {
+        if nodes.len() == 1 {
+            // Degree 0 (finite volume): the element-averaged metric of the linear
+            // (degree-1) geometry, at the element centre. Exact on affine elements;
+            // on general quads and hexes the faces keep conservation (one normal
+            // per face) but not free-stream preservation.
+            let mut d1 = DenseMatrix::zeros(2, 2);
+            for i in 0..2 {
+                *d1.get_mut(i, 0) = -0.5;
+                *d1.get_mut(i, 1) = 0.5;
+            }
+            let lin = Self::new(mesh, &[-1.0, 1.0], &d1)?;
+            let m = 1 << D;
+            for e in 0..ne {
+                x[e] = mesh.map_point(e, [0.0; D]);
+                jacobian[e] = lin.jacobian[e * m..(e + 1) * m].iter().sum::<f64>() / m as f64;
+                for i in 0..D {
+                    for c in 0..D {
+                        metric[e][i][c] = lin.metric[e * m..(e + 1) * m].iter().map(|v| v[i][c]).sum::<f64>() / m as f64;
+                    }
+                }
+            }
+        }
+        for e in (0..ne).filter(|_| nodes.len() > 1) {
             // Metric terms from coordinates relative to the element's centre: they are translation invariant (also discretely, since
             // the D_j commute), and round-off then scales with the element
             // size instead of the distance from the origin.
@@ -169,7 +191,13 @@ impl<const D: usize> MeshGeometry<D> {
                 let (nv, len, p) = face_normal(bf.element, bf.local, k);
                 boundary_normal.push(nv);
                 boundary_scale.push(len);
-                boundary_x.push(p);
+                // Degree 0: the face node is the element centre; boundary data belong at the face centre.
+                boundary_x.push(if nodes.len() == 1 {
+                    let (d, side) = (bf.local / 2, bf.local % 2);
+                    mesh.map_point(bf.element, std::array::from_fn(|c| if c == d { 2.0 * side as f64 - 1.0 } else { 0.0 }))
+                } else {
+                    p
+                });
             }
         }
         Ok(Self {
