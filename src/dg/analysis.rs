@@ -77,11 +77,8 @@ where
                 let qi = tq.multi(q);
                 // Degree 0: one node, so the coordinates carry no derivative; use the
                 // element's (averaged) Jacobian, and the error is a midpoint rule per cell.
-                let jac = if n == 1 {
-                    self.geometry.jacobian[e]
-                } else {
-                    self.quadrature_jacobian(e, &interp, &dinterp, qi)
-                };
+                let jac =
+                    if n == 1 { self.geometry.jacobian[e] } else { self.quadrature_jacobian(e, &interp, &dinterp, qi) };
                 let w: f64 = (0..D).map(|d| rule.weights[qi[d]]).product::<f64>() * jac;
                 let ex = exact(&x, t);
                 for k in 0..NV {

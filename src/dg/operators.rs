@@ -38,11 +38,7 @@ impl DgOperators {
             });
         }
         let n = degree + 1;
-        let rule = if degree == 0 {
-            crate::quadrature::gauss_legendre(1)?
-        } else {
-            gauss_lobatto(n)?
-        };
+        let rule = if degree == 0 { crate::quadrature::gauss_legendre(1)? } else { gauss_lobatto(n)? };
         let basis = LagrangeBasis::new(&rule.nodes)?;
         let d = basis.differentiation_matrix();
         let w = &rule.weights;
@@ -107,7 +103,10 @@ mod tests {
         }
         // Degree 0: no volume term, one centre node lifted with 1/2 from both faces.
         let op = DgOperators::new(0).unwrap();
-        assert_eq!((op.n(), op.nodes.clone(), op.d_weak.clone(), op.d_split.clone()), (1, vec![0.0], vec![0.0], vec![0.0]));
+        assert_eq!(
+            (op.n(), op.nodes.clone(), op.d_weak.clone(), op.d_split.clone()),
+            (1, vec![0.0], vec![0.0], vec![0.0])
+        );
         assert_eq!(op.inv_w_boundary, 0.5);
         assert!(DgOperators::new(16).is_err());
     }

@@ -100,7 +100,8 @@ impl<const D: usize> MeshGeometry<D> {
                 jacobian[e] = lin.jacobian[e * m..(e + 1) * m].iter().sum::<f64>() / m as f64;
                 for i in 0..D {
                     for c in 0..D {
-                        metric[e][i][c] = lin.metric[e * m..(e + 1) * m].iter().map(|v| v[i][c]).sum::<f64>() / m as f64;
+                        metric[e][i][c] =
+                            lin.metric[e * m..(e + 1) * m].iter().map(|v| v[i][c]).sum::<f64>() / m as f64;
                     }
                 }
             }
@@ -194,7 +195,10 @@ impl<const D: usize> MeshGeometry<D> {
                 // Degree 0: the face node is the element centre; boundary data belong at the face centre.
                 boundary_x.push(if nodes.len() == 1 {
                     let (d, side) = (bf.local / 2, bf.local % 2);
-                    mesh.map_point(bf.element, std::array::from_fn(|c| if c == d { 2.0 * side as f64 - 1.0 } else { 0.0 }))
+                    mesh.map_point(
+                        bf.element,
+                        std::array::from_fn(|c| if c == d { 2.0 * side as f64 - 1.0 } else { 0.0 }),
+                    )
                 } else {
                     p
                 });

@@ -10,6 +10,7 @@
 //! `--quick` runs the fast subsets that the test suite asserts.
 
 mod drag_study;
+mod euler_study;
 mod materials_study;
 mod particles_study;
 mod plot;

@@ -22,6 +22,8 @@ pub struct Study {
     pub intro: &'static str,
     jobs: fn(bool) -> Vec<(String, Job)>,
     extra: fn() -> (String, Vec<serde_json::Value>, Vec<ExtraPlot>),
+    /// A study that produces its whole output itself (given `quick`).
+    custom: Option<fn(bool) -> Result<StudyOutput, String>>,
 }
 
 /// What a study produced.
@@ -63,6 +65,7 @@ pub fn all() -> Vec<Study> {
             intro: ADVECTION_INTRO,
             jobs: advection_jobs,
             extra: no_extra,
+            custom: None,
         },
         Study {
             name: "burgers-mms",
@@ -70,6 +73,7 @@ pub fn all() -> Vec<Study> {
             intro: BURGERS_INTRO,
             jobs: burgers_jobs,
             extra: no_extra,
+            custom: None,
         },
         Study {
             name: "rk-order",
@@ -77,6 +81,7 @@ pub fn all() -> Vec<Study> {
             intro: RK_INTRO,
             jobs: rk_jobs,
             extra: || (rk_extra(), vec![], vec![]),
+            custom: None,
         },
         Study {
             name: "adams-order",
@@ -84,6 +89,7 @@ pub fn all() -> Vec<Study> {
             intro: ADAMS_INTRO,
             jobs: adams_jobs,
             extra: || (adams_extra(), vec![], vec![ExtraPlot::AdamsStability]),
+            custom: None,
         },
         Study {
             name: "drag-laws",
@@ -91,6 +97,7 @@ pub fn all() -> Vec<Study> {
             intro: crate::drag_study::DRAG_INTRO,
             jobs: |_| vec![],
             extra: crate::drag_study::drag_extra,
+            custom: None,
         },
         Study {
             name: "particles-analytic",
@@ -98,6 +105,7 @@ pub fn all() -> Vec<Study> {
             intro: crate::particles_study::PARTICLES_INTRO,
             jobs: |_| vec![],
             extra: crate::particles_study::particles_extra,
+            custom: None,
         },
         Study {
             name: "materials",
@@ -105,6 +113,7 @@ pub fn all() -> Vec<Study> {
             intro: crate::materials_study::MATERIALS_INTRO,
             jobs: |_| vec![],
             extra: crate::materials_study::materials_extra,
+            custom: None,
         },
         Study {
             name: "ode-work-precision",
@@ -112,6 +121,15 @@ pub fn all() -> Vec<Study> {
             intro: WORK_INTRO,
             jobs: |_| vec![],
             extra: work_extra,
+            custom: None,
+        },
+        Study {
+            name: "shock-tubes",
+            description: "first-order Euler fluxes (DG p = 0) on Sod, Lax, Toro 1-5 and Leblanc against the exact solution",
+            intro: crate::euler_study::SHOCK_TUBES_INTRO,
+            jobs: |_| vec![],
+            extra: no_extra,
+            custom: Some(crate::euler_study::shock_tubes),
         },
     ]
 }
@@ -121,6 +139,9 @@ fn no_extra() -> (String, Vec<serde_json::Value>, Vec<ExtraPlot>) {
 }
 
 pub fn run(study: &Study, quick: bool) -> Result<StudyOutput, String> {
+    if let Some(custom) = study.custom {
+        return custom(quick);
+    }
     let jobs = (study.jobs)(quick);
     let bar = ProgressBar::new(jobs.len() as u64).with_style(
         ProgressStyle::with_template("{prefix:>12} [{bar:30}] {pos}/{len} {msg} ({elapsed})")

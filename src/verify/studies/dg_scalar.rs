@@ -70,7 +70,7 @@ impl MeshSpec {
         }
     }
 
-    fn levels(&self) -> usize {
+    pub(crate) fn levels(&self) -> usize {
         match self {
             MeshSpec::Cartesian(c)
             | MeshSpec::PerturbedPerLevel { cells: c, .. }
@@ -79,7 +79,7 @@ impl MeshSpec {
         }
     }
 
-    fn build<const D: usize>(&self, level: usize) -> Result<UnstructuredMesh<D>, DgError> {
+    pub(crate) fn build<const D: usize>(&self, level: usize) -> Result<UnstructuredMesh<D>, DgError> {
         let refine = |mut m: UnstructuredMesh<D>| -> Result<UnstructuredMesh<D>, DgError> {
             for _ in 0..level {
                 m = m.refine_uniform()?;
@@ -234,7 +234,7 @@ fn expectation(r: ConvergenceResult, mesh: &MeshSpec, p: f64) -> ConvergenceResu
 }
 
 /// A DG discretisation as an [`OdeSystem`] on flat state vectors.
-struct DgOde<'a, const D: usize, const NV: usize, L, F, V>(&'a mut Dg<D, NV, L, F, V>);
+pub(crate) struct DgOde<'a, const D: usize, const NV: usize, L, F, V>(pub(crate) &'a mut Dg<D, NV, L, F, V>);
 
 impl<const D: usize, const NV: usize, L, F, V> OdeSystem for DgOde<'_, D, NV, L, F, V>
 where

@@ -1,0 +1,328 @@
+//! Smooth Euler studies of the DGSEM: the isentropic vortex (`euler-vortex`),
+//! manufactured solutions (`euler-mms`), free-stream preservation
+//! (`free-stream`) and the work–precision trade (`work-precision`).
+//!
+//! * Isentropic vortex (Shu 1997, NASA/CR-97-206253; the Trixi.jl setup):
+//!   $[-10, 10]^2$, $\rho_\infty = 1$, $\mathbf v_\infty = (1, 1)$, $p_\infty = 25$,
+//!   strength $\varepsilon = 5$; with $\mathbf r = \mathbf x - \mathbf x_0 - \mathbf v_\infty t$,
+//!   $\delta\mathbf v = \frac{\varepsilon}{2\pi}e^{(1 - r^2)/2}(-r_y, r_x)$,
+//!   $\theta = p/\rho = \theta_\infty - \frac{(\gamma - 1)\varepsilon^2}{8\gamma\pi^2}e^{1 - r^2}$,
+//!   $\rho = \rho_\infty(\theta/\theta_\infty)^{1/(\gamma-1)}$ (isentropic, radially balanced, so
+//!   the exact solution is the translated initial state).
+//! * Periodic manufactured solution (Trixi.jl's, in $D$ dimensions):
+//!   $\rho = \rho v_d = 2 + 0.1\sin(\pi(\sum_d x_d - t))$, $\rho E = \rho^2$ on $[-1, 1]^D$.
+//! * Dimensional supersonic manufactured solution in the form of Roy et al.
+//!   (IJNMF 44 (2004) 599): $\phi = \phi_0 + \phi_x\sin(a_x\pi x/L) + \phi_y\cos(a_y\pi y/L)$,
+//!   $L = 1$ m, with their supersonic magnitudes $\rho = (1, 0.15, -0.1)$ kg/m³,
+//!   $u = (800, 50, -30)$, $v = (800, -75, 40)$ m/s, $p = (10^5, 0.2\cdot10^5, 0.5\cdot10^5)$ Pa
+//!   (Mach ≈ 3) and wavenumbers $a$ of our choosing (1, 0.5; 1.5, 0.6; 0.5, 2/3; 2, 1 for
+//!   ρ, u, v, p), steady, with Dirichlet data from the exact solution.
+//!
+//! Sources come from [`ManufacturedSource`] (forward-mode AD through the
+//! Euler flux); time integration is Carpenter–Kennedy RK4(5) at Courant number
+//! 0.5, reduced on finer levels by $(h/h_0)^{(N+1)/4 - 1}$ when $N + 1 > 4$ so
+//! that the time error stays below the spatial error.
+
+use super::MeshSpec;
+use super::dg_scalar::DgOde;
+use crate::dg::{BoundaryConditions, Dg, DgError, DgParams, Dirichlet, FluxDifferencing, VolumeIntegral, WeakForm};
+use crate::equations::{ConservationLaw, Euler, Primitive};
+use crate::gas::IdealGas;
+use crate::mesh::UnstructuredMesh;
+use crate::ode::LowStorageRk;
+use crate::real::Real;
+use crate::riemann::{Hllc, NumericalFlux, Ranocha};
+use crate::verify::{ConvergenceResult, ExactSolution, ManufacturedSource};
+use std::f64::consts::PI;
+
+/// The isentropic vortex.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IsentropicVortex {
+    /// The Euler equations (their $\gamma$).
+    pub law: Euler<2>,
+    /// Free-stream density.
+    pub rho_inf: f64,
+    /// Free-stream velocity.
+    pub v_inf: [f64; 2],
+    /// Free-stream pressure.
+    pub p_inf: f64,
+    /// Vortex strength $\varepsilon$.
+    pub strength: f64,
+    /// Initial centre.
+    pub centre: [f64; 2],
+}
+
+impl IsentropicVortex {
+    /// The Trixi.jl / Shu setup in air's $\gamma$ (values read as SI).
+    pub fn standard() -> Self {
+        Self {
+            law: Euler::new(IdealGas::AIR),
+            rho_inf: 1.0,
+            v_inf: [1.0, 1.0],
+            p_inf: 25.0,
+            strength: 5.0,
+            centre: [0.0, 0.0],
+        }
+    }
+}
+
+impl ExactSolution<2, 4> for IsentropicVortex {
+    fn eval<T: Real>(&self, x: &[T; 2], t: T) -> [T; 4] {
+        let g = self.law.gamma();
+        let r: [T; 2] = std::array::from_fn(|d| x[d] - T::c(self.centre[d]) - T::c(self.v_inf[d]) * t);
+        let r2 = r[0] * r[0] + r[1] * r[1];
+        let du = T::c(self.strength / (2.0 * PI)) * (T::c(0.5) * (T::one() - r2)).exp();
+        let theta_inf = self.p_inf / self.rho_inf;
+        let theta = T::c(theta_inf)
+            - T::c((g - 1.0) * self.strength * self.strength / (8.0 * g * PI * PI)) * (T::one() - r2).exp();
+        let rho = T::c(self.rho_inf) * (theta / T::c(theta_inf)).powf(1.0 / (g - 1.0));
+        let w = Primitive {
+            density: rho,
+            velocity: [T::c(self.v_inf[0]) - r[1] * du, T::c(self.v_inf[1]) + r[0] * du],
+            pressure: rho * theta,
+        };
+        self.law.conservative(&w)
+    }
+}
+
+/// The periodic manufactured solution $\rho = \rho v_d = 2 + 0.1\sin(\pi(\sum x - t))$, $\rho E = \rho^2$.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PeriodicEulerMms;
+
+impl<const D: usize, const NV: usize> ExactSolution<D, NV> for PeriodicEulerMms {
+    fn eval<T: Real>(&self, x: &[T; D], t: T) -> [T; NV] {
+        let s = x.iter().fold(-t, |a, &b| a + b);
+        let rho = T::c(2.0) + T::c(0.1) * (T::c(PI) * s).sin();
+        std::array::from_fn(|k| if k == NV - 1 { rho * rho } else { rho })
+    }
+}
+
+/// The dimensional supersonic manufactured solution (Roy et al. 2004 form).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SupersonicMms {
+    /// The Euler equations.
+    pub law: Euler<2>,
+}
+
+impl ExactSolution<2, 4> for SupersonicMms {
+    fn eval<T: Real>(&self, x: &[T; 2], _t: T) -> [T; 4] {
+        let f = |c: [f64; 3], ax: f64, ay: f64| {
+            T::c(c[0]) + T::c(c[1]) * (T::c(ax * PI) * x[0]).sin() + T::c(c[2]) * (T::c(ay * PI) * x[1]).cos()
+        };
+        let w = Primitive {
+            density: f([1.0, 0.15, -0.1], 1.0, 0.5),
+            velocity: [f([800.0, 50.0, -30.0], 1.5, 0.6), f([800.0, -75.0, 40.0], 0.5, 2.0 / 3.0)],
+            pressure: f([1e5, 0.2e5, 0.5e5], 2.0, 1.0),
+        };
+        self.law.conservative(&w)
+    }
+}
+
+/// Which smooth Euler case.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EulerCase {
+    /// The isentropic vortex to $t = 2$ on $[-10, 10]^2$.
+    Vortex,
+    /// The periodic manufactured solution to $t = 0.5$ on $[-1, 1]^D$.
+    PeriodicMms,
+    /// The supersonic SI manufactured solution to $t = 2$ ms on $[-1, 1]^2$ m.
+    SupersonicMms,
+}
+
+impl EulerCase {
+    /// Name for reports.
+    pub fn name(&self) -> &'static str {
+        match self {
+            EulerCase::Vortex => "isentropic-vortex",
+            EulerCase::PeriodicMms => "periodic-mms",
+            EulerCase::SupersonicMms => "supersonic-mms-si",
+        }
+    }
+    fn scale(&self) -> f64 {
+        if *self == EulerCase::Vortex { 10.0 } else { 1.0 }
+    }
+    fn t_end(&self) -> f64 {
+        match self {
+            EulerCase::Vortex => 2.0,
+            EulerCase::PeriodicMms => 0.5,
+            EulerCase::SupersonicMms => 2e-3,
+        }
+    }
+}
+
+/// The volume integral of a run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EulerForm {
+    /// Weak form, HLLC surface flux.
+    Weak,
+    /// Flux differencing with Ranocha's flux, HLLC surface flux.
+    SplitRanocha,
+}
+
+/// Runs one smooth case at `degree` on every level of `mesh` and returns L2
+/// series of every conserved variable and the L∞ series of density; the
+/// requirement is order ≥ N + 1 − 0.2 (L2) and N + 1 − 0.5 (L∞).
+pub fn euler_convergence<const D: usize, const NV: usize>(
+    case: EulerCase,
+    form: EulerForm,
+    degree: usize,
+    mesh: &MeshSpec,
+) -> Result<Vec<ConvergenceResult>, DgError>
+where
+    Euler<D>: ConservationLaw<D, NV>,
+    PeriodicEulerMms: ExactSolution<D, NV>,
+{
+    let (mut h, mut dofs, mut l2, mut linf) = (Vec::new(), Vec::new(), vec![Vec::new(); NV], Vec::new());
+    for level in 0..mesh.levels() {
+        let s = case.scale();
+        let m = mesh.build::<D>(level)?.map_vertices(|x| x.map(|v| v * s))?;
+        let volume: f64 = (0..m.n_elements()).map(|e| m.map_jacobian(e, [0.0; D]) * 2f64.powi(D as i32)).sum();
+        let hk = (volume / m.n_elements() as f64).powf(1.0 / D as f64);
+        let (n, e2, einf) = run_case::<D, NV>(case, form, &m, degree, hk, h.first().copied())?;
+        h.push(hk);
+        dofs.push(n);
+        for k in 0..NV {
+            l2[k].push(e2[k]);
+        }
+        linf.push(einf);
+    }
+    let p = (degree + 1) as f64;
+    let study = if case == EulerCase::Vortex { "euler-vortex" } else { "euler-mms" };
+    let form_name = if form == EulerForm::Weak { "weak/HLLC" } else { "split-Ranocha/HLLC" };
+    let names = <Euler<D> as ConservationLaw<D, NV>>::variable_names(&Euler::new(IdealGas::AIR));
+    let label = format!("{} {form_name}", case.name());
+    let mut out: Vec<ConvergenceResult> = (0..NV)
+        .map(|k| {
+            ConvergenceResult::new(
+                study,
+                &label,
+                D,
+                degree,
+                mesh.name(),
+                &format!("L2({})", names[k]),
+                h.clone(),
+                dofs.clone(),
+                l2[k].clone(),
+                p,
+                p - 0.2,
+            )
+        })
+        .collect();
+    out.push(ConvergenceResult::new(study, &label, D, degree, mesh.name(), "Linf(density)", h, dofs, linf, p, p - 0.5));
+    Ok(out)
+}
+
+fn run_case<const D: usize, const NV: usize>(
+    case: EulerCase,
+    form: EulerForm,
+    mesh: &UnstructuredMesh<D>,
+    degree: usize,
+    h: f64,
+    h0: Option<f64>,
+) -> Result<(usize, [f64; NV], f64), DgError>
+where
+    Euler<D>: ConservationLaw<D, NV>,
+    PeriodicEulerMms: ExactSolution<D, NV>,
+{
+    let law = Euler::<D>::new(IdealGas::AIR);
+    macro_rules! go {
+        ($sol:expr, $source:expr) => {
+            match form {
+                EulerForm::Weak => {
+                    run_with(mesh, law, Hllc::default(), WeakForm, $sol, $source, degree, case.t_end(), h, h0)
+                }
+                EulerForm::SplitRanocha => run_with(
+                    mesh,
+                    law,
+                    Hllc::default(),
+                    FluxDifferencing(Ranocha),
+                    $sol,
+                    $source,
+                    degree,
+                    case.t_end(),
+                    h,
+                    h0,
+                ),
+            }
+        };
+    }
+    match case {
+        EulerCase::PeriodicMms => go!(PeriodicEulerMms, true),
+        EulerCase::Vortex | EulerCase::SupersonicMms => {
+            // Both are 2-D; other dimensions are a caller error.
+            if D != 2 {
+                return Err(DgError::InvalidParameter {
+                    field: "case",
+                    reason: format!("{} is 2-D only", case.name()),
+                });
+            }
+            let any = AnyDim::<D, NV>(case);
+            go!(any, case == EulerCase::SupersonicMms)
+        }
+    }
+}
+
+/// The 2-D cases behind a `D`-generic face (only `D = 2, NV = 4` is ever built).
+#[derive(Clone, Copy, Debug)]
+struct AnyDim<const D: usize, const NV: usize>(EulerCase);
+
+impl<const D: usize, const NV: usize> ExactSolution<D, NV> for AnyDim<D, NV> {
+    fn eval<T: Real>(&self, x: &[T; D], t: T) -> [T; NV] {
+        let x2 = [x[0], x[1.min(D - 1)]];
+        let u = match self.0 {
+            EulerCase::Vortex => IsentropicVortex::standard().eval(&x2, t),
+            _ => SupersonicMms { law: Euler::new(IdealGas::AIR) }.eval(&x2, t),
+        };
+        std::array::from_fn(|k| u[k.min(3)])
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn run_with<const D: usize, const NV: usize, F, V, S>(
+    mesh: &UnstructuredMesh<D>,
+    law: Euler<D>,
+    flux: F,
+    volume: V,
+    sol: S,
+    with_source: bool,
+    degree: usize,
+    t_end: f64,
+    h: f64,
+    h0: Option<f64>,
+) -> Result<(usize, [f64; NV], f64), DgError>
+where
+    Euler<D>: ConservationLaw<D, NV>,
+    F: NumericalFlux<D, NV, Euler<D>>,
+    V: VolumeIntegral<D, NV, Euler<D>>,
+    S: ExactSolution<D, NV> + Clone + 'static,
+{
+    let bc_sol = sol.clone();
+    let bcs = BoundaryConditions::new().with_all(mesh.boundary_tags(), || {
+        let s = bc_sol.clone();
+        Dirichlet(move |x: &[f64; D], t: f64| s.at(x, t))
+    });
+    let mut dg = Dg::new(mesh, law, flux, volume, bcs, DgParams { degree, ..Default::default() })?;
+    if with_source {
+        dg = dg.with_source(ManufacturedSource { law, solution: sol.clone() });
+    }
+    let u0 = dg.project(|x| sol.at(x, 0.0));
+    let mut dt = dg.max_dt(&u0, 0.5);
+    let p1 = (degree + 1) as f64;
+    if let Some(h0) = h0
+        && p1 > 4.0
+    {
+        dt *= (h / h0).powf(p1 / 4.0 - 1.0);
+    }
+    let mut y: Vec<f64> = u0.as_flattened().to_vec();
+    let mut rk = LowStorageRk::carpenter_kennedy_rk45(y.len());
+    rk.integrate(&mut DgOde(&mut dg), &mut y, 0.0, t_end, dt, None).map_err(|e| match e {
+        crate::ode::OdeError::Rhs { source, .. } => match source.downcast::<DgError>() {
+            Ok(d) => *d,
+            Err(other) => DgError::InvalidParameter { field: "time integration", reason: other.to_string() },
+        },
+        other => DgError::InvalidParameter { field: "time integration", reason: other.to_string() },
+    })?;
+    let (u, _) = y.as_chunks::<NV>();
+    let e = dg.errors(u, t_end, |x, t| sol.at(x, t));
+    Ok((dg.n_nodes(), std::array::from_fn(|k| e.l2[k]), e.linf[0]))
+}
