@@ -85,3 +85,246 @@ at the final time (midpoint rule per cell), observed least-squares order over th
 positivity (minimum density and pressure over every step). Required orders: density ≥ 0.4 (design 1/2: contacts \
 smear over O(h^1/2)), velocity and pressure ≥ 0.5 (design 1); Leblanc's velocity is reported only (pre-asymptotic \
 in the near-vacuum state). A run stops at the first inadmissible state with the DG error (time, cell, state).";
+
+use crate::studies::Job;
+use kinspray::mesh::{CartesianMesh, UnstructuredMesh, read_gmsh};
+use kinspray::verify::studies::{
+    EulerCase, EulerForm, EulerRk, MeshSpec, VortexFlux, euler_convergence, euler_free_stream_residual,
+    fastest_per_error, vortex_work_point,
+};
+use std::path::PathBuf;
+
+fn euler_job<const D: usize, const NV: usize>(case: EulerCase, form: EulerForm, p: usize, mesh: MeshSpec) -> Job
+where
+    kinspray::equations::Euler<D>: kinspray::equations::ConservationLaw<D, NV>,
+    kinspray::verify::studies::PeriodicEulerMms: kinspray::verify::ExactSolution<D, NV>,
+{
+    Box::new(move || euler_convergence::<D, NV>(case, form, p, &mesh).map_err(|e| e.to_string()))
+}
+
+fn perturbed(cells: usize, levels: usize) -> MeshSpec {
+    MeshSpec::Perturbed { cells, levels, amplitude: 0.15, seed: 3 }
+}
+
+/// Vortex levels per degree: four (finest three fitted) in the full study;
+/// the quick subset is p = 2 on [32, 64, 128] (asymptotic, ~40 s).
+fn vortex_levels(p: usize) -> Vec<usize> {
+    match p {
+        1 => vec![32, 64, 128, 256],
+        2 | 3 => vec![16, 32, 64, 128],
+        _ => vec![8, 16, 32, 64],
+    }
+}
+
+pub fn vortex_jobs(quick: bool) -> Vec<(String, Job)> {
+    let mut jobs: Vec<(String, Job)> = Vec::new();
+    if quick {
+        let cart = MeshSpec::Cartesian(vec![32, 64, 128]);
+        jobs.push(("vortex p=2 cartesian".into(), euler_job::<2, 4>(EulerCase::Vortex, EulerForm::Weak, 2, cart)));
+        return jobs;
+    }
+    for p in 1..=5 {
+        let levels = vortex_levels(p);
+        let (c, n) = (levels[0], levels.len());
+        jobs.push((
+            format!("vortex p={p} cartesian"),
+            euler_job::<2, 4>(EulerCase::Vortex, EulerForm::Weak, p, MeshSpec::Cartesian(levels)),
+        ));
+        jobs.push((
+            format!("vortex p={p} perturbed"),
+            euler_job::<2, 4>(EulerCase::Vortex, EulerForm::Weak, p, perturbed(c, n)),
+        ));
+    }
+    jobs
+}
+
+fn doubling(c: usize, n: usize) -> Vec<usize> {
+    (0..n).map(|k| c << k).collect()
+}
+
+pub fn mms_jobs(quick: bool) -> Vec<(String, Job)> {
+    let mut jobs: Vec<(String, Job)> = Vec::new();
+    let degrees = |full: usize, q: &[usize]| -> Vec<usize> { if quick { q.to_vec() } else { (1..=full).collect() } };
+    for p in degrees(5, &[2]) {
+        let m = MeshSpec::Cartesian(doubling(if p <= 2 { 32 } else { 16 }, 4));
+        jobs.push((format!("1-D p={p}"), euler_job::<1, 3>(EulerCase::PeriodicMms, EulerForm::Weak, p, m)));
+    }
+    for p in degrees(4, &[1, 2]) {
+        let c = if p == 2 { 4 } else { 8 };
+        for form in [EulerForm::Weak, EulerForm::SplitRanocha] {
+            let m = MeshSpec::Cartesian(doubling(c, 4));
+            jobs.push((format!("2-D p={p} {form:?}"), euler_job::<2, 4>(EulerCase::PeriodicMms, form, p, m)));
+        }
+    }
+    for p in degrees(3, &[2]) {
+        let m = match p {
+            1 => MeshSpec::Cartesian(doubling(8, 3)),
+            2 => MeshSpec::Cartesian(doubling(4, 3)),
+            _ => MeshSpec::Cartesian(doubling(2, 4)),
+        };
+        jobs.push((format!("3-D p={p}"), euler_job::<3, 5>(EulerCase::PeriodicMms, EulerForm::SplitRanocha, p, m)));
+    }
+    for p in degrees(5, &[3]) {
+        let c = match p {
+            1 => 16,
+            2..=4 => 4,
+            _ => 2,
+        };
+        let bounded = MeshSpec::Perturbed { cells: c, levels: 4, amplitude: 0.0, seed: 0 };
+        jobs.push((
+            format!("supersonic p={p} cartesian"),
+            euler_job::<2, 4>(EulerCase::SupersonicMms, EulerForm::Weak, p, bounded),
+        ));
+        if !quick {
+            jobs.push((
+                format!("supersonic p={p} perturbed"),
+                euler_job::<2, 4>(EulerCase::SupersonicMms, EulerForm::Weak, p, perturbed(c, 4)),
+            ));
+        }
+    }
+    jobs
+}
+
+fn data(file: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../tests/data").join(file)
+}
+
+/// The free-stream residual must stay at round-off: at most this, relative to the flux-divergence scale.
+pub const FREE_STREAM_TOLERANCE: f64 = 1e-12;
+
+pub fn free_stream(quick: bool) -> Result<StudyOutput, String> {
+    let mut md = String::from(
+        "\n## Residual of a constant state\n\nmax |du/dt| relative to (|v| + a) max|u| / h, weak and split form (HLLC), constant supersonic SI state with Dirichlet data on every boundary; required ≤ 1e-12.\n\n| mesh | dim | N | residual | |\n|---|---:|---:|---:|---|\n",
+    );
+    let mut rows = Vec::new();
+    let mut bad = Vec::new();
+    let e = |x: kinspray::mesh::MeshError| x.to_string();
+    let gmsh2: UnstructuredMesh<2> = read_gmsh(data("square_h0.25.msh")).map_err(e)?;
+    let mut pert2 = CartesianMesh::<2>::cube(-1.0, 1.0, 6, false).build().map_err(e)?;
+    pert2.perturb(0.2, 11).map_err(e)?;
+    let hex3: UnstructuredMesh<3> = read_gmsh(data("box_hex.msh")).map_err(e)?;
+    let mut pert3 = CartesianMesh::<3>::cube(-1.0, 1.0, 3, false).build().map_err(e)?;
+    pert3.perturb(0.2, 11).map_err(e)?;
+    let degrees: Vec<usize> = if quick { vec![1, 3] } else { (1..=5).collect() };
+    let mut record = |name: &str, dim: usize, p: usize, r: Result<f64, kinspray::dg::DgError>| -> Result<(), String> {
+        let r = r.map_err(|e| e.to_string())?;
+        let ok = r <= FREE_STREAM_TOLERANCE;
+        if !ok {
+            bad.push(format!("{name} N = {p}: {r:e}"));
+        }
+        let _ = writeln!(md, "| {name} | {dim} | {p} | {r:.2e} | {} |", if ok { "✅" } else { "❌" });
+        rows.push(json!({"mesh": name, "dim": dim, "degree": p, "residual": r}));
+        Ok(())
+    };
+    for &p in &degrees {
+        record("gmsh square_h0.25 (quads)", 2, p, euler_free_stream_residual::<2, 4>(&gmsh2, p))?;
+        record("perturbed 6x6", 2, p, euler_free_stream_residual::<2, 4>(&pert2, p))?;
+        record("gmsh box_hex (hexes)", 3, p, euler_free_stream_residual::<3, 5>(&hex3, p))?;
+        record("perturbed 3x3x3", 3, p, euler_free_stream_residual::<3, 5>(&pert3, p))?;
+    }
+    if !bad.is_empty() {
+        return Err(format!("free-stream residual above {FREE_STREAM_TOLERANCE:e}: {}", bad.join("; ")));
+    }
+    Ok(StudyOutput { results: vec![], extra_markdown: md, json_rows: rows, plots: vec![] })
+}
+
+pub fn work_precision(quick: bool) -> Result<StudyOutput, String> {
+    let mut settings = Vec::new();
+    let degrees: Vec<usize> = if quick { vec![2, 3] } else { (1..=5).collect() };
+    for &p in &degrees {
+        let base = vortex_levels(p)[0] / 2;
+        let sizes: Vec<usize> = if quick { vec![base] } else { vec![base, 2 * base, 4 * base] };
+        for cells in sizes {
+            settings.push((p, cells, EulerRk::CarpenterKennedy45, VortexFlux::Hllc));
+            settings.push((p, cells, EulerRk::Ssprk33, VortexFlux::Hllc));
+            settings.push((p, cells, EulerRk::Rk4, VortexFlux::Hllc));
+            settings.push((p, cells, EulerRk::CarpenterKennedy45, VortexFlux::Rusanov));
+            settings.push((p, cells, EulerRk::CarpenterKennedy45, VortexFlux::Roe));
+        }
+    }
+    let mut points = Vec::new();
+    let mut md = String::from(
+        "\n## Isentropic vortex: error against wall time\n\nWeak form, periodic Cartesian meshes of [-10, 10]^2, Courant number 0.5, t = 2; one run per setting on this machine (2 cores, all threads). ★ marks the fastest setting reaching each error level.\n\n",
+    );
+    let mut failed = Vec::new();
+    for (p, cells, rk, flux) in settings {
+        match vortex_work_point(p, cells, rk, flux) {
+            Some(pt) => points.push(pt),
+            None => failed.push(format!("N = {p}, {cells}^2, {rk:?}, {flux:?}")),
+        }
+    }
+    let fastest = fastest_per_error(&points);
+    md.push_str("| error level | fastest setting | error | wall time (s) |\n|---:|---|---:|---:|\n");
+    for (level, best) in &fastest {
+        if let Some(b) = best {
+            let _ = writeln!(
+                md,
+                "| {level:.0e} | N = {}, {}², {:?}, {:?} | {:.3e} | {:.3} |",
+                b.degree, b.cells, b.rk, b.flux, b.error, b.wall_time
+            );
+        }
+    }
+    md.push_str("\n![work-precision](work-precision-vortex.svg)\n\n| N | cells | RK | flux | nodes | L2 ρ error | wall time (s) | RHS evaluations | |\n|---:|---:|---|---|---:|---:|---:|---:|---|\n");
+    let mut rows = Vec::new();
+    for pt in &points {
+        let star = fastest.iter().any(|(_, b)| b.is_some_and(|b| std::ptr::eq(b, pt)));
+        let _ = writeln!(
+            md,
+            "| {} | {} | {:?} | {:?} | {} | {:.3e} | {:.3} | {} | {} |",
+            pt.degree,
+            pt.cells,
+            pt.rk,
+            pt.flux,
+            pt.dofs,
+            pt.error,
+            pt.wall_time,
+            pt.rhs_evaluations,
+            if star { "★" } else { "" }
+        );
+        rows.push(serde_json::to_value(pt).map_err(|e| e.to_string())?);
+    }
+    if !failed.is_empty() {
+        let _ = writeln!(md, "\nUnstable at Courant number 0.5 (not plotted): {}.", failed.join("; "));
+    }
+    let mut series: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
+    for pt in &points {
+        let label = format!("N={} {:?} {:?}", pt.degree, pt.rk, pt.flux);
+        let xy = (pt.wall_time.log10(), pt.error.log10());
+        match series.iter_mut().find(|s| s.0 == label) {
+            Some(s) => s.1.push(xy),
+            None => series.push((label, vec![xy])),
+        }
+    }
+    let plots = vec![ExtraPlot::Lines {
+        stem: "vortex".into(),
+        title: "isentropic vortex: L2 density error against wall time".into(),
+        x: "log10 wall time (s)".into(),
+        y: "log10 L2 error".into(),
+        series,
+    }];
+    Ok(StudyOutput { results: vec![], extra_markdown: md, json_rows: rows, plots })
+}
+
+pub const VORTEX_INTRO: &str = "The isentropic vortex (Shu 1997; Trixi.jl setup: [-10, 10]^2, ρ∞ = 1, v∞ = (1, 1), \
+p∞ = 25, ε = 5, γ = 1.4) to t = 2, weak-form DGSEM with the HLLC flux, Carpenter–Kennedy RK4(5) at Courant number \
+0.5 (reduced with h for N + 1 > 4), on periodic Cartesian meshes and on randomly perturbed (15 %) unstructured \
+hierarchies with exact Dirichlet data. Four levels; the least-squares order is fitted over the finest three (the \
+coarsest level, 2.5 m elements for a 1 m vortex core, is pre-asymptotic). Required: L2 ≥ N + 1 − 0.2 for every \
+variable, L∞(ρ) ≥ N + 1 − 0.5.";
+
+pub const MMS_INTRO: &str = "Manufactured solutions of the Euler equations with sources by forward-mode AD through \
+the Euler flux: the periodic solution ρ = ρv_d = 2 + 0.1 sin(π(Σx − t)), ρE = ρ² (Trixi.jl's, in 1-D, 2-D and 3-D; \
+weak form and Ranocha's entropy-conservative split form, HLLC surface flux), and a dimensional supersonic (Mach ≈ 3) \
+solution in the form of Roy et al. 2004 with their supersonic magnitudes (ρ = 1 kg/m³, v = 800 m/s, p = 1e5 Pa) on \
+[-1, 1]^2 m with Dirichlet data, on Cartesian and perturbed meshes. Finest three levels fitted; required L2 ≥ N + 1 − \
+0.2, L∞(ρ) ≥ N + 1 − 0.5.";
+
+pub const FREE_STREAM_INTRO: &str = "Free-stream preservation: a constant supersonic SI state must have a zero \
+right-hand side to round-off on randomly perturbed and Gmsh unstructured meshes in 2-D and 3-D, weak and \
+split form, degrees 1–5 (the metric terms are computed in conservative curl form, so the discrete metric \
+identities hold).";
+
+pub const WORK_PRECISION_INTRO: &str = "The speed/accuracy trade of the Euler solver: the isentropic vortex at t = 2 \
+across degree (1–5), mesh size, Runge–Kutta scheme (Carpenter–Kennedy RK4(5), SSPRK(3,3), RK4) and surface flux \
+(HLLC, Rusanov, Roe), error against wall time, with the fastest setting for each error level marked. Wall times are \
+from one run on this machine; compare settings, not machines.";

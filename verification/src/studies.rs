@@ -13,7 +13,7 @@ use kinspray::verify::studies::{
 };
 use std::path::PathBuf;
 
-type Job = Box<dyn Fn() -> Result<Vec<ConvergenceResult>, String>>;
+pub type Job = Box<dyn Fn() -> Result<Vec<ConvergenceResult>, String>>;
 
 /// A study: name, description, and its jobs (full or quick).
 pub struct Study {
@@ -130,6 +130,38 @@ pub fn all() -> Vec<Study> {
             jobs: |_| vec![],
             extra: no_extra,
             custom: Some(crate::euler_study::shock_tubes),
+        },
+        Study {
+            name: "euler-vortex",
+            description: "Euler DGSEM, isentropic vortex, N = 1-5, Cartesian and perturbed unstructured meshes",
+            intro: crate::euler_study::VORTEX_INTRO,
+            jobs: crate::euler_study::vortex_jobs,
+            extra: no_extra,
+            custom: None,
+        },
+        Study {
+            name: "euler-mms",
+            description: "Euler DGSEM, manufactured solutions in 1-D/2-D/3-D (weak and split form) and a supersonic SI case",
+            intro: crate::euler_study::MMS_INTRO,
+            jobs: crate::euler_study::mms_jobs,
+            extra: no_extra,
+            custom: None,
+        },
+        Study {
+            name: "free-stream",
+            description: "Euler DGSEM, constant state on perturbed and Gmsh meshes in 2-D and 3-D: residual at round-off",
+            intro: crate::euler_study::FREE_STREAM_INTRO,
+            jobs: |_| vec![],
+            extra: no_extra,
+            custom: Some(crate::euler_study::free_stream),
+        },
+        Study {
+            name: "work-precision",
+            description: "Euler DGSEM, isentropic vortex: error against wall time across degree, mesh, RK scheme and flux",
+            intro: crate::euler_study::WORK_PRECISION_INTRO,
+            jobs: |_| vec![],
+            extra: no_extra,
+            custom: Some(crate::euler_study::work_precision),
         },
     ]
 }

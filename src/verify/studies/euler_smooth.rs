@@ -209,7 +209,10 @@ where
         })
         .collect();
     out.push(ConvergenceResult::new(study, &label, D, degree, mesh.name(), "Linf(density)", h, dofs, linf, p, p - 0.5));
-    Ok(out)
+    // The least-squares order over the finest three levels: coarser levels are
+    // pre-asymptotic for the vortex and the supersonic case (reported, not fitted).
+    let fit_from = mesh.levels().saturating_sub(3);
+    Ok(out.into_iter().map(|r| r.with_fit_from(fit_from)).collect())
 }
 
 fn run_case<const D: usize, const NV: usize>(
@@ -325,4 +328,155 @@ where
     let (u, _) = y.as_chunks::<NV>();
     let e = dg.errors(u, t_end, |x, t| sol.at(x, t));
     Ok((dg.n_nodes(), std::array::from_fn(|k| e.l2[k]), e.linf[0]))
+}
+
+/// Free-stream preservation: the largest $|d\mathbf u/dt|$ of a constant
+/// supersonic SI state ($\rho = 1.2$ kg/m³, $\mathbf v = (300, -150, 90)$ m/s,
+/// $p = 10^5$ Pa; Dirichlet data on every boundary) on `mesh` at `degree`,
+/// weak and split (Ranocha) form with HLLC, relative to the flux-divergence
+/// scale $(|\mathbf v| + a)\max_k|u_k|/h$. Round-off (≈ 1e-14) if the
+/// discretisation preserves a free stream.
+pub fn euler_free_stream_residual<const D: usize, const NV: usize>(
+    mesh: &UnstructuredMesh<D>,
+    degree: usize,
+) -> Result<f64, DgError>
+where
+    Euler<D>: ConservationLaw<D, NV>,
+{
+    let law = Euler::<D>::new(IdealGas::AIR);
+    let v = [300.0, -150.0, 90.0];
+    let state: [f64; NV] =
+        law.conservative(&Primitive { density: 1.2, velocity: std::array::from_fn(|d| v[d]), pressure: 1e5 });
+    let bcs = || BoundaryConditions::new().with_all(mesh.boundary_tags(), || Dirichlet(move |_: &[f64; D], _| state));
+    let params = DgParams { degree, ..Default::default() };
+    let volume: f64 = (0..mesh.n_elements()).map(|e| mesh.map_jacobian(e, [0.0; D]) * 2f64.powi(D as i32)).sum();
+    let h = (volume / mesh.n_elements() as f64).powf(1.0 / D as f64) / (degree + 1) as f64;
+    let speed = v[..D].iter().map(|x| x * x).sum::<f64>().sqrt() + (1.4f64 * 1e5 / 1.2).sqrt();
+    let scale = speed * state.iter().fold(0.0f64, |m, x| m.max(x.abs())) / h;
+    let worst = |du: &[[f64; NV]]| du.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    let mut weak = Dg::new(mesh, law, Hllc::default(), WeakForm, bcs(), params)?;
+    let u = weak.project(|_| state);
+    let mut du = vec![[0.0; NV]; u.len()];
+    weak.rhs(&u, 0.0, &mut du)?;
+    let mut w = worst(&du);
+    let mut split = Dg::new(mesh, law, Hllc::default(), FluxDifferencing(Ranocha), bcs(), params)?;
+    split.rhs(&u, 0.0, &mut du)?;
+    w = w.max(worst(&du));
+    Ok(w / scale)
+}
+
+/// Time integrators of the work–precision study.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum EulerRk {
+    /// Carpenter–Kennedy 2N-storage RK4(5) (five stages).
+    CarpenterKennedy45,
+    /// SSPRK(3,3).
+    Ssprk33,
+    /// Classical RK4.
+    Rk4,
+}
+
+/// Surface fluxes of the work–precision study.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum VortexFlux {
+    /// HLLC.
+    Hllc,
+    /// Rusanov.
+    Rusanov,
+    /// Roe.
+    Roe,
+}
+
+/// One point of the vortex work–precision study.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct EulerWorkPoint {
+    /// Degree.
+    pub degree: usize,
+    /// Elements per direction.
+    pub cells: usize,
+    /// Time integrator.
+    pub rk: EulerRk,
+    /// Surface flux.
+    pub flux: VortexFlux,
+    /// Nodes.
+    pub dofs: usize,
+    /// L2 error of density at $t = 2$.
+    pub error: f64,
+    /// Wall time of the integration (s).
+    pub wall_time: f64,
+    /// Right-hand-side evaluations.
+    pub rhs_evaluations: u64,
+}
+
+/// Runs the isentropic vortex (weak form, periodic Cartesian mesh with
+/// `cells`² elements, Courant number 0.5) and measures error and wall time;
+/// `None` if the run is unstable.
+pub fn vortex_work_point(degree: usize, cells: usize, rk: EulerRk, flux: VortexFlux) -> Option<EulerWorkPoint> {
+    use crate::mesh::CartesianMesh;
+    use crate::ode::{ButcherTableau, ExplicitRungeKutta};
+    use crate::riemann::{Roe, Rusanov};
+    let mesh = CartesianMesh::<2>::cube(-10.0, 10.0, cells, true).build().ok()?;
+    let sol = IsentropicVortex::standard();
+    let law = sol.law;
+    let t_end = 2.0;
+    macro_rules! go {
+        ($flux:expr) => {{
+            let mut dg = Dg::new(
+                &mesh,
+                law,
+                $flux,
+                WeakForm,
+                BoundaryConditions::new(),
+                DgParams { degree, ..Default::default() },
+            )
+            .ok()?;
+            let u0 = dg.project(|x| sol.at(x, 0.0));
+            let dt = dg.max_dt(&u0, 0.5);
+            let mut y: Vec<f64> = u0.as_flattened().to_vec();
+            let start = std::time::Instant::now();
+            let mut ode = DgOde(&mut dg);
+            let stats = match rk {
+                EulerRk::CarpenterKennedy45 => {
+                    LowStorageRk::carpenter_kennedy_rk45(y.len()).integrate(&mut ode, &mut y, 0.0, t_end, dt, None)
+                }
+                EulerRk::Ssprk33 | EulerRk::Rk4 => {
+                    let tableau = if rk == EulerRk::Rk4 { ButcherTableau::rk4() } else { ButcherTableau::ssprk33() };
+                    ExplicitRungeKutta::new(tableau, y.len()).integrate(&mut ode, &mut y, 0.0, t_end, dt, None)
+                }
+            }
+            .ok()?;
+            let wall_time = start.elapsed().as_secs_f64();
+            let (u, _) = y.as_chunks::<4>();
+            let error = dg.errors(u, t_end, |x, t| sol.at(x, t)).l2[0];
+            error.is_finite().then_some(EulerWorkPoint {
+                degree,
+                cells,
+                rk,
+                flux,
+                dofs: dg.n_nodes(),
+                error,
+                wall_time,
+                rhs_evaluations: stats.rhs_evaluations,
+            })
+        }};
+    }
+    match flux {
+        VortexFlux::Hllc => go!(Hllc::default()),
+        VortexFlux::Rusanov => go!(Rusanov),
+        VortexFlux::Roe => go!(Roe::default()),
+    }
+}
+
+/// For each error level $10^{-k}$ ($k = 1 \dots 8$), the fastest point reaching it.
+pub fn fastest_per_error(points: &[EulerWorkPoint]) -> Vec<(f64, Option<&EulerWorkPoint>)> {
+    (1..=8)
+        .map(|k| {
+            let target = 10f64.powi(-k);
+            let best = points
+                .iter()
+                .filter(|p| p.error <= target)
+                .min_by(|a, b| a.wall_time.partial_cmp(&b.wall_time).unwrap_or(std::cmp::Ordering::Equal));
+            (target, best)
+        })
+        .collect()
 }

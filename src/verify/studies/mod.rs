@@ -11,7 +11,10 @@ mod work_precision;
 
 pub use adams_order::{adams_convergence, adams_stepping_stability, adams_steps, fixed, mode_name};
 pub use dg_scalar::{MeshSpec, ScalarCase, free_stream_residual, scalar_convergence};
-pub use euler_smooth::{EulerCase, EulerForm, IsentropicVortex, PeriodicEulerMms, SupersonicMms, euler_convergence};
+pub use euler_smooth::{
+    EulerCase, EulerForm, EulerRk, EulerWorkPoint, IsentropicVortex, PeriodicEulerMms, SupersonicMms, VortexFlux,
+    euler_convergence, euler_free_stream_residual, fastest_per_error, vortex_work_point,
+};
 pub use rk_order::{RkMethod, TestProblem, default_steps, rk_convergence, rk_stability_interval};
 pub use shock_tubes::{
     KNOWN_FAILURES, ShockTube, ShockTubeRun, ShockTubeStudy, TubeFlux, run_shock_tube, shock_tube_cases,
