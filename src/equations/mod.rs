@@ -15,7 +15,7 @@
 
 mod advection;
 mod burgers;
-mod euler;
+pub(crate) mod euler;
 
 pub use advection::LinearAdvection;
 pub use burgers::Burgers;

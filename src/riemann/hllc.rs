@@ -12,7 +12,8 @@
 //! decoupling at strong grid-aligned shocks.
 
 use super::NumericalFlux;
-use crate::equations::{ConservationLaw, Euler, WaveSpeedEstimate};
+use crate::equations::euler::SideState;
+use crate::equations::{Euler, WaveSpeedEstimate};
 use crate::real::Real;
 
 /// HLLC flux.
@@ -31,25 +32,40 @@ impl Default for Hllc {
 impl<const D: usize, const NV: usize> NumericalFlux<D, NV, Euler<D>> for Hllc {
     #[inline(always)]
     fn flux<T: Real>(&self, law: &Euler<D>, ul: &[T; NV], ur: &[T; NV], n: &[T; D]) -> [T; NV] {
-        let (sl, sr) = self.speeds.bounds(law, ul, ur, n);
+        // Each side's primitive state once: the bounds, the physical fluxes and the star state share it.
+        let (l, r) = (law.side_state(ul, n), law.side_state(ur, n));
+        let (sl, sr) = match self.speeds {
+            WaveSpeedEstimate::Einfeldt => law.einfeldt_bounds(&l, &r, n),
+            other => other.bounds(law, ul, ur, n),
+        };
+        let physical = |u: &[T; NV], s: &SideState<T, D>| -> [T; NV] {
+            std::array::from_fn(|k| {
+                if k == 0 {
+                    s.rho * s.vn
+                } else if k <= D {
+                    u[k] * s.vn + s.p * n[k - 1]
+                } else {
+                    s.rho * s.h * s.vn
+                }
+            })
+        };
         if sl >= T::zero() {
-            return law.flux(ul, n);
+            return physical(ul, &l);
         }
         if sr <= T::zero() {
-            return law.flux(ur, n);
+            return physical(ur, &r);
         }
-        let (l, r) = (law.normal_data(ul, n), law.normal_data(ur, n));
         let (ml, mr) = (l.rho * (sl - l.vn), r.rho * (sr - r.vn));
         let s_star = (r.p - l.p + ml * l.vn - mr * r.vn) / (ml - mr);
-        let (u, s, d, f) =
-            if s_star >= T::zero() { (ul, sl, l, law.flux(ul, n)) } else { (ur, sr, r, law.flux(ur, n)) };
+        let (u, s, d) = if s_star >= T::zero() { (ul, sl, &l) } else { (ur, sr, &r) };
+        let f = physical(u, d);
         let factor = d.rho * (s - d.vn) / (s - s_star);
         let e_star = u[D + 1] / d.rho + (s_star - d.vn) * (s_star + d.p / (d.rho * (s - d.vn)));
         std::array::from_fn(|k| {
             let star = if k == 0 {
                 factor
             } else if k <= D {
-                factor * (u[k] / d.rho + (s_star - d.vn) * n[k - 1])
+                factor * (d.v[k - 1] + (s_star - d.vn) * n[k - 1])
             } else {
                 factor * e_star
             };

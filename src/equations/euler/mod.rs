@@ -25,6 +25,7 @@
 
 mod wave_speeds;
 
+pub(crate) use wave_speeds::SideState;
 pub use wave_speeds::{WaveSpeedEstimate, guermond_popov_max_speed};
 
 use super::{ConservationLaw, StateError, dot};

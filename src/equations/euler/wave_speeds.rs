@@ -48,7 +48,40 @@ pub(crate) struct Normal1d<T> {
     pub a: T,
 }
 
+/// Everything a flux needs of one state along a normal, computed once.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SideState<T, const D: usize> {
+    pub rho: T,
+    pub v: [T; D],
+    pub vn: T,
+    pub p: T,
+    pub a: T,
+    /// Total enthalpy $H = (\rho E + p)/\rho$.
+    pub h: T,
+}
+
 impl<const D: usize> Euler<D> {
+    /// The side state of `u` along `n` (one division, one square root).
+    #[inline(always)]
+    pub(crate) fn side_state<T: Real, const NV: usize>(&self, u: &[T; NV], n: &[T; D]) -> SideState<T, D> {
+        let inv = T::one() / u[0];
+        let v: [T; D] = std::array::from_fn(|d| u[1 + d] * inv);
+        let p = T::c(self.gamma() - 1.0) * (u[D + 1] - T::c(0.5) * u[0] * dot(&v, &v));
+        SideState { rho: u[0], v, vn: dot(&v, n), p, a: (T::c(self.gamma()) * p * inv).sqrt(), h: (u[D + 1] + p) * inv }
+    }
+
+    /// Einfeldt's bounds from two side states (no recomputation).
+    #[inline(always)]
+    pub(crate) fn einfeldt_bounds<T: Real>(&self, l: &SideState<T, D>, r: &SideState<T, D>, n: &[T; D]) -> (T, T) {
+        let (sl, sr) = (l.rho.sqrt(), r.rho.sqrt());
+        let inv = T::one() / (sl + sr);
+        let v: [T; D] = std::array::from_fn(|d| (sl * l.v[d] + sr * r.v[d]) * inv);
+        let h = (sl * l.h + sr * r.h) * inv;
+        let a = (T::c(self.gamma() - 1.0) * (h - T::c(0.5) * dot(&v, &v))).max(T::zero()).sqrt();
+        let vn = dot(&v, n);
+        ((l.vn - l.a).min(vn - a), (r.vn + r.a).max(vn + a))
+    }
+
     #[inline(always)]
     pub(crate) fn normal_data<T: Real, const NV: usize>(&self, u: &[T; NV], n: &[T; D]) -> Normal1d<T> {
         let w = self.primitive_unchecked(u);
