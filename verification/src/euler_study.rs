@@ -106,34 +106,38 @@ fn perturbed(cells: usize, levels: usize) -> MeshSpec {
     MeshSpec::Perturbed { cells, levels, amplitude: 0.15, seed: 3 }
 }
 
-/// Vortex levels per degree: four (finest three fitted) in the full study;
-/// the quick subset is p = 2 on [32, 64, 128] (asymptotic, ~40 s).
-fn vortex_levels(p: usize) -> Vec<usize> {
-    match p {
-        1 => vec![32, 64, 128, 256],
-        2 | 3 => vec![16, 32, 64, 128],
-        _ => vec![8, 16, 32, 64],
+/// Vortex levels on [-5, 5]^2 per degree (finest three fitted); perturbed
+/// meshes at N >= 3 get a fifth level (still pre-asymptotic at four). The
+/// quick subset is N = 2 on [16, 32, 64].
+fn vortex_levels(p: usize, perturbed: bool) -> Vec<usize> {
+    match (p, perturbed) {
+        (1, _) => doubling(16, 4),
+        (2, _) | (_, false) => doubling(8, 4),
+        _ => doubling(8, 5),
     }
+}
+
+fn bounded(cells: usize, levels: usize) -> MeshSpec {
+    MeshSpec::Perturbed { cells, levels, amplitude: 0.0, seed: 0 }
 }
 
 pub fn vortex_jobs(quick: bool) -> Vec<(String, Job)> {
     let mut jobs: Vec<(String, Job)> = Vec::new();
     if quick {
-        let cart = MeshSpec::Cartesian(vec![32, 64, 128]);
-        jobs.push(("vortex p=2 cartesian".into(), euler_job::<2, 4>(EulerCase::Vortex, EulerForm::Weak, 2, cart)));
+        jobs.push((
+            "vortex p=2 cartesian".into(),
+            euler_job::<2, 4>(EulerCase::Vortex, EulerForm::Weak, 2, bounded(16, 3)),
+        ));
         return jobs;
     }
     for p in 1..=5 {
-        let levels = vortex_levels(p);
-        let (c, n) = (levels[0], levels.len());
-        jobs.push((
-            format!("vortex p={p} cartesian"),
-            euler_job::<2, 4>(EulerCase::Vortex, EulerForm::Weak, p, MeshSpec::Cartesian(levels)),
-        ));
-        jobs.push((
-            format!("vortex p={p} perturbed"),
-            euler_job::<2, 4>(EulerCase::Vortex, EulerForm::Weak, p, perturbed(c, n)),
-        ));
+        for pert in [false, true] {
+            let levels = vortex_levels(p, pert);
+            let (c, n) = (levels[0], levels.len());
+            let mesh = if pert { perturbed(c, n) } else { bounded(c, n) };
+            let name = if pert { "perturbed" } else { "cartesian" };
+            jobs.push((format!("vortex p={p} {name}"), euler_job::<2, 4>(EulerCase::Vortex, EulerForm::Weak, p, mesh)));
+        }
     }
     jobs
 }
@@ -170,10 +174,9 @@ pub fn mms_jobs(quick: bool) -> Vec<(String, Job)> {
             2..=4 => 4,
             _ => 2,
         };
-        let bounded = MeshSpec::Perturbed { cells: c, levels: 4, amplitude: 0.0, seed: 0 };
         jobs.push((
             format!("supersonic p={p} cartesian"),
-            euler_job::<2, 4>(EulerCase::SupersonicMms, EulerForm::Weak, p, bounded),
+            euler_job::<2, 4>(EulerCase::SupersonicMms, EulerForm::Weak, p, bounded(c, 4)),
         ));
         if !quick {
             jobs.push((
@@ -232,7 +235,7 @@ pub fn work_precision(quick: bool) -> Result<StudyOutput, String> {
     let mut settings = Vec::new();
     let degrees: Vec<usize> = if quick { vec![2, 3] } else { (1..=5).collect() };
     for &p in &degrees {
-        let base = vortex_levels(p)[0] / 2;
+        let base = vortex_levels(p, false)[0];
         let sizes: Vec<usize> = if quick { vec![base] } else { vec![base, 2 * base, 4 * base] };
         for cells in sizes {
             settings.push((p, cells, EulerRk::CarpenterKennedy45, VortexFlux::Hllc));
@@ -305,19 +308,21 @@ pub fn work_precision(quick: bool) -> Result<StudyOutput, String> {
     Ok(StudyOutput { results: vec![], extra_markdown: md, json_rows: rows, plots })
 }
 
-pub const VORTEX_INTRO: &str = "The isentropic vortex (Shu 1997; Trixi.jl setup: [-10, 10]^2, ρ∞ = 1, v∞ = (1, 1), \
-p∞ = 25, ε = 5, γ = 1.4) to t = 2, weak-form DGSEM with the HLLC flux, Carpenter–Kennedy RK4(5) at Courant number \
-0.5 (reduced with h for N + 1 > 4), on periodic Cartesian meshes and on randomly perturbed (15 %) unstructured \
-hierarchies with exact Dirichlet data. Four levels; the least-squares order is fitted over the finest three (the \
-coarsest level, 2.5 m elements for a 1 m vortex core, is pre-asymptotic). Required: L2 ≥ N + 1 − 0.2 for every \
-variable, L∞(ρ) ≥ N + 1 − 0.5.";
+pub const VORTEX_INTRO: &str = "The isentropic vortex (Shu 1997; the Trixi.jl vortex: ρ∞ = 1, v∞ = (1, 1), p∞ = 25, \
+ε = 5, γ = 1.4) on [-5, 5]^2 with exact Dirichlet data to t = 1 (a quarter of the nodes of the periodic [-10, 10]^2 \
+setup for the same resolution of the unit vortex core), weak-form DGSEM with the HLLC flux, Carpenter–Kennedy RK4(5) \
+at Courant number 0.5 (reduced with h for N + 1 > 4), on Cartesian meshes and on randomly perturbed (15 %) \
+unstructured hierarchies. Four levels (five for perturbed meshes at N ≥ 3); the least-squares order is fitted over \
+the finest three (coarser levels, 1.25 m elements for a 1 m vortex core, are pre-asymptotic). Required: L2 ≥ N + 1 \
+− 0.2 for every variable; L∞(ρ) ≥ N + 1 − 0.5 on Cartesian meshes and ≥ N − 0.2 on perturbed ones (the pointwise \
+estimate of DG on non-affine meshes, as in the advection study).";
 
 pub const MMS_INTRO: &str = "Manufactured solutions of the Euler equations with sources by forward-mode AD through \
 the Euler flux: the periodic solution ρ = ρv_d = 2 + 0.1 sin(π(Σx − t)), ρE = ρ² (Trixi.jl's, in 1-D, 2-D and 3-D; \
 weak form and Ranocha's entropy-conservative split form, HLLC surface flux), and a dimensional supersonic (Mach ≈ 3) \
 solution in the form of Roy et al. 2004 with their supersonic magnitudes (ρ = 1 kg/m³, v = 800 m/s, p = 1e5 Pa) on \
 [-1, 1]^2 m with Dirichlet data, on Cartesian and perturbed meshes. Finest three levels fitted; required L2 ≥ N + 1 − \
-0.2, L∞(ρ) ≥ N + 1 − 0.5.";
+0.2; L∞(ρ) ≥ N + 1 − 0.5 on Cartesian meshes, ≥ N − 0.2 on perturbed ones.";
 
 pub const FREE_STREAM_INTRO: &str = "Free-stream preservation: a constant supersonic SI state must have a zero \
 right-hand side to round-off on randomly perturbed and Gmsh unstructured meshes in 2-D and 3-D, weak and \

@@ -46,7 +46,10 @@ pub fn study_markdown(study: &Study, out: &StudyOutput, plots: Option<&Path>) ->
         );
     }
     s.push('\n');
-    let norm = if out.results.iter().any(|r| r.norm == "L2") { "L2" } else { "max" };
+    let norm = ["L2", "L2(density)", "L1(density)"]
+        .into_iter()
+        .find(|n| out.results.iter().any(|r| r.norm == *n))
+        .unwrap_or("max");
     for ((case, dim, mesh), series) in groups(&out.results, norm) {
         let title = if dim > 0 { format!("{case}, {dim}-D, {mesh}") } else { case.clone() };
         let _ = writeln!(s, "## {title}\n");

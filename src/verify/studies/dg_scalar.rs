@@ -63,6 +63,7 @@ impl MeshSpec {
     pub fn name(&self) -> &'static str {
         match self {
             MeshSpec::Cartesian(_) => "cartesian",
+            MeshSpec::Perturbed { amplitude, .. } if *amplitude == 0.0 => "bounded-cartesian",
             MeshSpec::Perturbed { .. } => "perturbed+refined",
             MeshSpec::Gmsh { .. } => "gmsh+refined",
             MeshSpec::PerturbedPerLevel { .. } => "perturbed-per-level",

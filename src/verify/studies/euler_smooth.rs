@@ -2,8 +2,11 @@
 //! manufactured solutions (`euler-mms`), free-stream preservation
 //! (`free-stream`) and the work–precision trade (`work-precision`).
 //!
-//! * Isentropic vortex (Shu 1997, NASA/CR-97-206253; the Trixi.jl setup):
-//!   $[-10, 10]^2$, $\rho_\infty = 1$, $\mathbf v_\infty = (1, 1)$, $p_\infty = 25$,
+//! * Isentropic vortex (Shu 1997, NASA/CR-97-206253; the Trixi.jl vortex,
+//!   here on $[-5, 5]^2$ with exact Dirichlet data to $t = 1$, which needs a
+//!   quarter of the nodes of the periodic $[-10, 10]^2$ for the same
+//!   resolution of the unit vortex core; the work–precision study uses the
+//!   periodic original): $\rho_\infty = 1$, $\mathbf v_\infty = (1, 1)$, $p_\infty = 25$,
 //!   strength $\varepsilon = 5$; with $\mathbf r = \mathbf x - \mathbf x_0 - \mathbf v_\infty t$,
 //!   $\delta\mathbf v = \frac{\varepsilon}{2\pi}e^{(1 - r^2)/2}(-r_y, r_x)$,
 //!   $\theta = p/\rho = \theta_\infty - \frac{(\gamma - 1)\varepsilon^2}{8\gamma\pi^2}e^{1 - r^2}$,
@@ -121,7 +124,8 @@ impl ExactSolution<2, 4> for SupersonicMms {
 /// Which smooth Euler case.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum EulerCase {
-    /// The isentropic vortex to $t = 2$ on $[-10, 10]^2$.
+    /// The isentropic vortex to $t = 1$ on $[-5, 5]^2$ with exact Dirichlet
+    /// data (use bounded meshes: the vortex is not negligible at this boundary).
     Vortex,
     /// The periodic manufactured solution to $t = 0.5$ on $[-1, 1]^D$.
     PeriodicMms,
@@ -139,11 +143,11 @@ impl EulerCase {
         }
     }
     fn scale(&self) -> f64 {
-        if *self == EulerCase::Vortex { 10.0 } else { 1.0 }
+        if *self == EulerCase::Vortex { 5.0 } else { 1.0 }
     }
     fn t_end(&self) -> f64 {
         match self {
-            EulerCase::Vortex => 2.0,
+            EulerCase::Vortex => 1.0,
             EulerCase::PeriodicMms => 0.5,
             EulerCase::SupersonicMms => 2e-3,
         }
@@ -208,7 +212,24 @@ where
             )
         })
         .collect();
-    out.push(ConvergenceResult::new(study, &label, D, degree, mesh.name(), "Linf(density)", h, dofs, linf, p, p - 0.5));
+    // L∞ on non-affine (perturbed, Gmsh) hierarchies: at least N, the sharp
+    // pointwise estimate of DG on general meshes (as in the advection study,
+    // `docs/theory/dgsem.md`); N + 1 - 0.5 on Cartesian meshes.
+    let affine = matches!(mesh.name(), "cartesian" | "bounded-cartesian");
+    let (linf_expected, linf_min) = if affine { (p, p - 0.5) } else { (p - 1.0, p - 1.2) };
+    out.push(ConvergenceResult::new(
+        study,
+        &label,
+        D,
+        degree,
+        mesh.name(),
+        "Linf(density)",
+        h,
+        dofs,
+        linf,
+        linf_expected,
+        linf_min,
+    ));
     // The least-squares order over the finest three levels: coarser levels are
     // pre-asymptotic for the vortex and the supersonic case (reported, not fitted).
     let fit_from = mesh.levels().saturating_sub(3);
