@@ -34,10 +34,7 @@ impl<const D: usize, const NV: usize> NumericalFlux<D, NV, Euler<D>> for Hllc {
     fn flux<T: Real>(&self, law: &Euler<D>, ul: &[T; NV], ur: &[T; NV], n: &[T; D]) -> [T; NV] {
         // Each side's primitive state once: the bounds, the physical fluxes and the star state share it.
         let (l, r) = (law.side_state(ul, n), law.side_state(ur, n));
-        let (sl, sr) = match self.speeds {
-            WaveSpeedEstimate::Einfeldt => law.einfeldt_bounds(&l, &r, n),
-            other => other.bounds(law, ul, ur, n),
-        };
+        let (sl, sr) = self.speeds.bounds_of_sides(law, &l, &r, n);
         let physical = |u: &[T; NV], s: &SideState<T, D>| -> [T; NV] {
             std::array::from_fn(|k| {
                 if k == 0 {

@@ -39,15 +39,6 @@ pub enum WaveSpeedEstimate {
     GuermondPopov,
 }
 
-/// 1-D Riemann data along a normal: $(\rho, v_n, p, a)$.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Normal1d<T> {
-    pub rho: T,
-    pub vn: T,
-    pub p: T,
-    pub a: T,
-}
-
 /// Everything a flux needs of one state along a normal, computed once.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct SideState<T, const D: usize> {
@@ -80,13 +71,6 @@ impl<const D: usize> Euler<D> {
         let a = (T::c(self.gamma() - 1.0) * (h - T::c(0.5) * dot(&v, &v))).max(T::zero()).sqrt();
         let vn = dot(&v, n);
         ((l.vn - l.a).min(vn - a), (r.vn + r.a).max(vn + a))
-    }
-
-    #[inline(always)]
-    pub(crate) fn normal_data<T: Real, const NV: usize>(&self, u: &[T; NV], n: &[T; D]) -> Normal1d<T> {
-        let w = self.primitive_unchecked(u);
-        let a = (T::c(self.gamma()) * w.pressure / w.density).sqrt();
-        Normal1d { rho: w.density, vn: dot(&w.velocity, n), p: w.pressure, a }
     }
 }
 
@@ -130,18 +114,25 @@ impl WaveSpeedEstimate {
         ur: &[T; NV],
         n: &[T; D],
     ) -> (T, T) {
-        let (l, r) = (law.normal_data(ul, n), law.normal_data(ur, n));
+        self.bounds_of_sides(law, &law.side_state(ul, n), &law.side_state(ur, n), n)
+    }
+
+    /// [`bounds`](Self::bounds) from side states a flux has already computed.
+    #[inline(always)]
+    pub(crate) fn bounds_of_sides<T: Real, const D: usize>(
+        &self,
+        law: &Euler<D>,
+        l: &SideState<T, D>,
+        r: &SideState<T, D>,
+        n: &[T; D],
+    ) -> (T, T) {
         match self {
             WaveSpeedEstimate::Naive => {
                 let s = (l.vn.abs() + l.a).max(r.vn.abs() + r.a);
                 (-s, s)
             }
             WaveSpeedEstimate::Davis => ((l.vn - l.a).min(r.vn - r.a), (l.vn + l.a).max(r.vn + r.a)),
-            WaveSpeedEstimate::Einfeldt => {
-                let roe = law.roe_average(ul, ur);
-                let vn = dot(&roe.velocity, n);
-                ((l.vn - l.a).min(vn - roe.sound_speed), (r.vn + r.a).max(vn + roe.sound_speed))
-            }
+            WaveSpeedEstimate::Einfeldt => law.einfeldt_bounds(l, r, n),
             WaveSpeedEstimate::GuermondPopov => {
                 guermond_popov_bounds(law.gamma(), (l.rho, l.vn, l.p), (r.rho, r.vn, r.p))
             }

@@ -251,6 +251,41 @@ where
     }
 }
 
+/// The CFL step `dt`, reduced on finer levels by $(h/h_0)^{(N+1)/4 - 1}$ when
+/// $N + 1 > 4$, so that the fourth-order time error stays below the spatial error.
+pub(crate) fn reduced_dt(dt: f64, degree: usize, h: f64, h0: Option<f64>) -> f64 {
+    let p1 = (degree + 1) as f64;
+    match h0 {
+        Some(h0) if p1 > 4.0 => dt * (h / h0).powf(p1 / 4.0 - 1.0),
+        _ => dt,
+    }
+}
+
+/// Integrates `u0` to `t_end` with Carpenter–Kennedy RK4(5) steps of at most
+/// `dt`; a DG error inside a stage comes back as itself.
+pub(crate) fn integrate_ck45<const D: usize, const NV: usize, L, F, V>(
+    dg: &mut Dg<D, NV, L, F, V>,
+    u0: &[[f64; NV]],
+    t_end: f64,
+    dt: f64,
+) -> Result<Vec<f64>, DgError>
+where
+    L: ConservationLaw<D, NV>,
+    F: NumericalFlux<D, NV, L>,
+    V: VolumeIntegral<D, NV, L>,
+{
+    let mut y: Vec<f64> = u0.as_flattened().to_vec();
+    let mut rk = LowStorageRk::carpenter_kennedy_rk45(y.len());
+    rk.integrate(&mut DgOde(dg), &mut y, 0.0, t_end, dt, None).map_err(|e| match e {
+        crate::ode::OdeError::Rhs { source, .. } => match source.downcast::<DgError>() {
+            Ok(d) => *d,
+            Err(other) => DgError::InvalidParameter { field: "time integration", reason: other.to_string() },
+        },
+        other => DgError::InvalidParameter { field: "time integration", reason: other.to_string() },
+    })?;
+    Ok(y)
+}
+
 /// Runs to [`FINAL_TIME`]; returns (nodes, [L1, L2, L∞] errors).
 #[allow(clippy::type_complexity)]
 fn run<const D: usize, L, F, V, S>(
@@ -280,22 +315,8 @@ where
         dg = dg.with_source(ManufacturedSource { law, solution: sol.clone() });
     }
     let u0 = dg.project(|x| sol.at(x, 0.0));
-    let mut dt = dg.max_dt(&u0, CFL);
-    let p1 = (degree + 1) as f64;
-    if let Some(h0) = h0
-        && p1 > 4.0
-    {
-        dt *= (h / h0).powf(p1 / 4.0 - 1.0);
-    }
-    let mut y: Vec<f64> = u0.as_flattened().to_vec();
-    let mut rk = LowStorageRk::carpenter_kennedy_rk45(y.len());
-    rk.integrate(&mut DgOde(&mut dg), &mut y, 0.0, FINAL_TIME, dt, None).map_err(|e| match e {
-        crate::ode::OdeError::Rhs { source, .. } => match source.downcast::<DgError>() {
-            Ok(d) => *d,
-            Err(other) => DgError::InvalidParameter { field: "time integration", reason: other.to_string() },
-        },
-        other => DgError::InvalidParameter { field: "time integration", reason: other.to_string() },
-    })?;
+    let dt = reduced_dt(dg.max_dt(&u0, CFL), degree, h, h0);
+    let y = integrate_ck45(&mut dg, &u0, FINAL_TIME, dt)?;
     let (u, _) = y.as_chunks::<1>();
     let e = dg.errors(u, FINAL_TIME, |x, t| sol.at(x, t));
     Ok((dg.n_nodes(), [e.l1[0], e.l2[0], e.linf[0]]))

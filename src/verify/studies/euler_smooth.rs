@@ -27,7 +27,7 @@
 //! that the time error stays below the spatial error.
 
 use super::MeshSpec;
-use super::dg_scalar::DgOde;
+use super::dg_scalar::{DgOde, integrate_ck45, reduced_dt};
 use crate::dg::{BoundaryConditions, Dg, DgError, DgParams, Dirichlet, FluxDifferencing, VolumeIntegral, WeakForm};
 use crate::equations::{ConservationLaw, Euler, Primitive};
 use crate::gas::IdealGas;
@@ -330,22 +330,8 @@ where
         dg = dg.with_source(ManufacturedSource { law, solution: sol.clone() });
     }
     let u0 = dg.project(|x| sol.at(x, 0.0));
-    let mut dt = dg.max_dt(&u0, 0.5);
-    let p1 = (degree + 1) as f64;
-    if let Some(h0) = h0
-        && p1 > 4.0
-    {
-        dt *= (h / h0).powf(p1 / 4.0 - 1.0);
-    }
-    let mut y: Vec<f64> = u0.as_flattened().to_vec();
-    let mut rk = LowStorageRk::carpenter_kennedy_rk45(y.len());
-    rk.integrate(&mut DgOde(&mut dg), &mut y, 0.0, t_end, dt, None).map_err(|e| match e {
-        crate::ode::OdeError::Rhs { source, .. } => match source.downcast::<DgError>() {
-            Ok(d) => *d,
-            Err(other) => DgError::InvalidParameter { field: "time integration", reason: other.to_string() },
-        },
-        other => DgError::InvalidParameter { field: "time integration", reason: other.to_string() },
-    })?;
+    let dt = reduced_dt(dg.max_dt(&u0, 0.5), degree, h, h0);
+    let y = integrate_ck45(&mut dg, &u0, t_end, dt)?;
     let (u, _) = y.as_chunks::<NV>();
     let e = dg.errors(u, t_end, |x, t| sol.at(x, t));
     Ok((dg.n_nodes(), std::array::from_fn(|k| e.l2[k]), e.linf[0]))
