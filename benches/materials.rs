@@ -19,7 +19,7 @@ fn benches(c: &mut Criterion) {
     let cu = cards::ofhc_copper();
     g.bench_function("Johnson-Cook (OFHC Cu, with damage)", |b| {
         b.iter(|| {
-            let mut pt = MaterialPoint::<f64>::at_rest(cu.eos.rho0, 298.0);
+            let mut pt = MaterialPoint::<f64>::at_rest(cu.eos.rho0, 298.0).expect("valid point");
             for _ in 0..n {
                 update_material_point(&cu.eos, &cu.strength, &cu.thermal, &grad, dt, &mut pt).expect("update");
             }
@@ -29,7 +29,7 @@ fn benches(c: &mut Criterion) {
     let al = cards::alumina_ad995();
     g.bench_function("JH-2 (alumina AD-995, with bulking)", |b| {
         b.iter(|| {
-            let mut pt = MaterialPoint::<f64>::at_rest(al.eos.rho0, 300.0);
+            let mut pt = MaterialPoint::<f64>::at_rest(al.eos.rho0, 300.0).expect("valid point");
             for _ in 0..n {
                 update_material_point(&al.eos, &al.strength, &al.thermal, &grad, dt, &mut pt).expect("update");
             }

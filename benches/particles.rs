@@ -43,7 +43,7 @@ fn sum_states(field: &impl FlowField<2>, points: &[[f64; 2]]) -> f64 {
 
 fn benches(c: &mut Criterion) {
     let exact = NozzleJet::aerosol_deposition(Keyes::AIR);
-    let table = exact.tabulate(2048);
+    let table = exact.tabulate(2048).expect("valid nozzle");
     let points: Vec<[f64; 2]> = (0..1000).map(|i| [-4.8e-3 + 14e-3 * i as f64 / 1000.0, 1e-5]).collect();
     let mut g = c.benchmark_group("nozzle_field");
     g.sample_size(20).warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_secs(2));
@@ -70,7 +70,7 @@ fn benches(c: &mut Criterion) {
                 pressure: 3e4,
             })
         });
-        let field = EulerDgField::new(&dg, &u, Keyes::AIR);
+        let field = EulerDgField::new(&dg, &u, Keyes::AIR).expect("solution of dg");
         let name = if perturbed { "dg N=3 perturbed" } else { "dg N=3 cartesian" };
         g.bench_function(name, |b| b.iter(|| sum_states(&field, &points)));
     }

@@ -15,36 +15,36 @@ fn input(eps: f64, rate: f64, t: f64) -> StrengthInput<f64> {
 fn johnson_cook_flow_stress_follows_the_1983_form() {
     let cu = cards::ofhc_copper().strength;
     // At the reference state the flow stress is A; strain, rate and temperature as in the formula.
-    assert!((cu.flow_stress(&input(0.0, 1.0, 298.0)) - 90e6).abs() < 1e-6);
+    assert!((cu.flow_stress(&input(0.0, 1.0, 298.0)).unwrap() - 90e6).abs() < 1e-6);
     let (eps, rate, t): (f64, f64, f64) = (0.5, 1e4, 600.0);
     let ts = (t - 298.0) / (1356.0 - 298.0);
     let expect = (90e6 + 292e6 * 0.5f64.powf(0.31)) * (1.0 + 0.025 * 1e4f64.ln()) * (1.0 - ts.powf(1.09));
-    assert!((cu.flow_stress(&input(eps, rate, t)) - expect).abs() < 1e-6 * expect);
+    assert!((cu.flow_stress(&input(eps, rate, t)).unwrap() - expect).abs() < 1e-6 * expect);
     // 4340 at eps = 0.2, 1e3 /s, room temperature.
     let st = cards::steel_4340().strength;
     let expect = (792e6 + 510e6 * 0.2f64.powf(0.26)) * (1.0 + 0.014 * 1e3f64.ln());
-    assert!((st.flow_stress(&input(0.2, 1e3, 298.0)) - expect).abs() < 1e-6 * expect);
+    assert!((st.flow_stress(&input(0.2, 1e3, 298.0)).unwrap() - expect).abs() < 1e-6 * expect);
     // No strength at melt; no softening below the reference rate.
-    assert_eq!(cu.flow_stress(&input(0.3, 1.0, 1356.0)), 0.0);
-    assert_eq!(cu.flow_stress(&input(0.3, 1e-3, 298.0)), cu.flow_stress(&input(0.3, 1.0, 298.0)));
+    assert_eq!(cu.flow_stress(&input(0.3, 1.0, 1356.0)).unwrap(), 0.0);
+    assert_eq!(cu.flow_stress(&input(0.3, 1e-3, 298.0)).unwrap(), cu.flow_stress(&input(0.3, 1.0, 298.0)).unwrap());
 }
 
 #[test]
 fn johnson_cook_failure_strain_follows_the_1985_form() {
     let cu = cards::ofhc_copper().strength;
     // Uniaxial tension (triaxiality 1/3) at 1 /s, room temperature.
-    let ef = cu.failure_strain(&input(0.0, 1.0, 298.0), 1.0 / 3.0).unwrap();
+    let ef = cu.failure_strain(&input(0.0, 1.0, 298.0), 1.0 / 3.0).unwrap().unwrap();
     let expect = 0.54 + 4.89 * (-3.03f64 / 3.0).exp();
     assert!((ef - expect).abs() < 1e-12, "{ef} vs {expect}");
     let st = cards::steel_4340().strength;
-    let ef = st.failure_strain(&input(0.0, 1e4, 500.0), 0.6).unwrap();
+    let ef = st.failure_strain(&input(0.0, 1e4, 500.0), 0.6).unwrap().unwrap();
     let ts = (500.0 - 298.0) / (1793.0 - 298.0);
     let expect = (0.05 + 3.44 * (-2.12f64 * 0.6).exp()) * (1.0 + 0.002 * 1e4f64.ln()) * (1.0 + 0.61 * ts);
     assert!((ef - expect).abs() < 1e-12);
     // More triaxiality, less ductility.
     assert!(
-        st.failure_strain(&input(0.0, 1.0, 298.0), 1.0).unwrap()
-            < st.failure_strain(&input(0.0, 1.0, 298.0), 0.0).unwrap()
+        st.failure_strain(&input(0.0, 1.0, 298.0), 1.0).unwrap().unwrap()
+            < st.failure_strain(&input(0.0, 1.0, 298.0), 0.0).unwrap().unwrap()
     );
 }
 
@@ -74,6 +74,7 @@ fn jh2_strength_curves_follow_the_1994_form() {
                 pressure: p,
                 damage: d,
             })
+            .unwrap()
         };
         let (i, f) = (jh.intact(1.0f64, 1.0) * jh.sigma_hel(), jh.fractured(1.0f64, 1.0) * jh.sigma_hel());
         assert!((s(0.0) - i).abs() < 1e-3 && (s(1.0) - f).abs() < 1e-3 && (s(0.5) - 0.5 * (i + f)).abs() < 1e-3);
@@ -86,7 +87,7 @@ fn jh2_strength_curves_follow_the_1994_form() {
 /// Uniaxial strain compression at `rate` (1/s) until first yield; returns the
 /// longitudinal stress at yield (Pa, compressive positive).
 fn hel_of(card: &CeramicCard, rate: f64) -> f64 {
-    let mut pt = MaterialPoint::<f64>::at_rest(card.eos.rho0, 300.0);
+    let mut pt = MaterialPoint::<f64>::at_rest(card.eos.rho0, 300.0).expect("valid point");
     let l = [[-rate, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]];
     let dt = 1e-6 / rate; // strain increments of 1e-6
     let mut last = 0.0f64;
@@ -119,13 +120,13 @@ fn flyer_plate_pressures_match_the_reference_table() {
     let cu = cards::ofhc_copper().hugoniot();
     let st = cards::steel_4340().hugoniot();
     for (v, p_cu, p_st) in [(200.0, 3.65e9, 3.70e9), (400.0, 7.57e9, 7.61e9), (1000.0, 20.92e9, 20.58e9)] {
-        let a = flyer_plate(&cu, &cu, v);
-        let b = flyer_plate(&st, &st, v);
+        let a = flyer_plate(&cu, &cu, v).unwrap();
+        let b = flyer_plate(&st, &st, v).unwrap();
         assert!((a.pressure / p_cu - 1.0).abs() < 2e-3, "Cu {v}: {:e}", a.pressure);
         assert!((b.pressure / p_st - 1.0).abs() < 2e-3, "4340 {v}: {:e}", b.pressure);
         assert!((a.particle_velocity - v / 2.0).abs() < 1e-9);
     }
-    assert!((flyer_plate(&cu, &cu, 200.0).shock_velocity - 4089.0).abs() < 0.5);
+    assert!((flyer_plate(&cu, &cu, 200.0).unwrap().shock_velocity - 4089.0).abs() < 0.5);
 }
 
 fn metal(i: usize) -> MetalCard {
@@ -159,7 +160,7 @@ proptest! {
         macro_rules! run {
             ($c:expr, $t0:expr) => {{
                 let c = $c;
-                let mut pt = MaterialPoint::<f64>::at_rest(c.eos.rho0, $t0);
+                let mut pt = MaterialPoint::<f64>::at_rest(c.eos.rho0, $t0).expect("valid point");
                 for _ in 0..steps {
                     let before = pt;
                     let info = update_material_point(&c.eos, &c.strength, &c.thermal, &grad, dt, &mut pt).unwrap();
@@ -167,7 +168,7 @@ proptest! {
                     let p_used = c.eos.pressure(pt.density, before.energy).unwrap() + before.bulking;
                     let rate = if info.yielded { info.plastic_increment / dt } else { total_rate };
                     let eps = if info.yielded { pt.plastic_strain } else { before.plastic_strain };
-                    let y = |dmg: f64| c.strength.flow_stress(&StrengthInput { plastic_strain: eps, strain_rate: rate, temperature: before.temperature, pressure: p_used, damage: dmg });
+                    let y = |dmg: f64| c.strength.flow_stress(&StrengthInput { plastic_strain: eps, strain_rate: rate, temperature: before.temperature, pressure: p_used, damage: dmg }).unwrap();
                     let allowed = y(before.damage).max(y(pt.damage));
                     prop_assert!(pt.equivalent_stress() <= allowed * (1.0 + 1e-9) + 1.0,
                         "{}: s_eq {:e} above the yield stress {:e}", c.strength.name, pt.equivalent_stress(), allowed);
@@ -186,7 +187,7 @@ proptest! {
 #[test]
 fn radial_return_lands_on_the_yield_surface() {
     let c = cards::ofhc_copper();
-    let mut pt = MaterialPoint::<f64>::at_rest(c.eos.rho0, 298.0);
+    let mut pt = MaterialPoint::<f64>::at_rest(c.eos.rho0, 298.0).expect("valid point");
     let rate = 1e5;
     let grad = [[0.0, rate, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]; // simple shear
     let dt = 1e-3 / rate;
@@ -195,13 +196,16 @@ fn radial_return_lands_on_the_yield_surface() {
         let p_before = c.eos.pressure(pt.density, pt.energy).unwrap();
         let info = update_material_point(&c.eos, &c.strength, &c.thermal, &grad, dt, &mut pt).unwrap();
         if info.yielded {
-            let y = c.strength.flow_stress(&StrengthInput {
-                plastic_strain: pt.plastic_strain,
-                strain_rate: info.plastic_increment / dt,
-                temperature: t0,
-                pressure: p_before,
-                damage: 0.0,
-            });
+            let y = c
+                .strength
+                .flow_stress(&StrengthInput {
+                    plastic_strain: pt.plastic_strain,
+                    strain_rate: info.plastic_increment / dt,
+                    temperature: t0,
+                    pressure: p_before,
+                    damage: 0.0,
+                })
+                .unwrap();
             assert!((pt.equivalent_stress() - y).abs() < 1e-6 * y, "{} vs {y}", pt.equivalent_stress());
         }
     }
@@ -214,7 +218,7 @@ fn radial_return_lands_on_the_yield_surface() {
 fn extremes_stay_finite() {
     for rate in [1e-3, 1.0, 1e3, 1e6, 1e9, 1e10] {
         for c in [cards::ofhc_copper(), cards::steel_4340()] {
-            let mut pt = MaterialPoint::<f64>::at_rest(c.eos.rho0, 298.0);
+            let mut pt = MaterialPoint::<f64>::at_rest(c.eos.rho0, 298.0).expect("valid point");
             let grad = [[-rate, 0.3 * rate, 0.0], [0.0, 0.5 * rate, 0.0], [0.0, 0.0, 0.2 * rate]];
             let dt = 1e-3 / rate;
             for _ in 0..500 {
@@ -224,7 +228,7 @@ fn extremes_stay_finite() {
         }
         for i in 0..4 {
             let c = ceramic(i);
-            let mut pt = MaterialPoint::<f64>::at_rest(c.eos.rho0, 300.0);
+            let mut pt = MaterialPoint::<f64>::at_rest(c.eos.rho0, 300.0).expect("valid point");
             let grad = [[-rate, rate, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]];
             for _ in 0..300 {
                 update_material_point(&c.eos, &c.strength, &c.thermal, &grad, 1e-3 / rate, &mut pt).unwrap();
@@ -234,7 +238,7 @@ fn extremes_stay_finite() {
     }
     // Past melt: no deviatoric stress can build up.
     let c = cards::ofhc_copper();
-    let mut pt = MaterialPoint::<f64>::at_rest(c.eos.rho0, 1500.0);
+    let mut pt = MaterialPoint::<f64>::at_rest(c.eos.rho0, 1500.0).expect("valid point");
     let grad = [[0.0, 1e4, 0.0], [0.0; 3], [0.0; 3]];
     for _ in 0..50 {
         update_material_point(&c.eos, &c.strength, &c.thermal, &grad, 1e-7, &mut pt).unwrap();
@@ -242,7 +246,7 @@ fn extremes_stay_finite() {
     assert!(pt.equivalent_stress() < 1.0);
     // Tension beyond spall: expansion of a ceramic limits the pressure to -T(1-D), then 0 when failed.
     let c = cards::silicon_carbide();
-    let mut pt = MaterialPoint::<f64>::at_rest(c.eos.rho0, 300.0);
+    let mut pt = MaterialPoint::<f64>::at_rest(c.eos.rho0, 300.0).expect("valid point");
     let grad = [[1e5, 0.0, 0.0], [0.0, 1e5, 0.0], [0.0, 0.0, 1e5]];
     for _ in 0..2000 {
         update_material_point(&c.eos, &c.strength, &c.thermal, &grad, 1e-8, &mut pt).unwrap();
@@ -250,7 +254,7 @@ fn extremes_stay_finite() {
     }
     // Fully damaged copper in tension carries no tension.
     let c = cards::ofhc_copper();
-    let mut pt = MaterialPoint::<f64>::at_rest(c.eos.rho0, 298.0);
+    let mut pt = MaterialPoint::<f64>::at_rest(c.eos.rho0, 298.0).expect("valid point");
     pt.damage = 1.0;
     let grad = [[1e5, 0.0, 0.0], [0.0; 3], [0.0; 3]];
     for _ in 0..100 {

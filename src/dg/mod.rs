@@ -91,6 +91,16 @@ pub enum DgError {
         /// What is wrong.
         reason: String,
     },
+    /// A slice handed to the solver has the wrong length for its mesh and degree.
+    #[error("`{what}` has {got} entries, the solver needs {expected} (another mesh or degree?)")]
+    SizeMismatch {
+        /// Which argument.
+        what: &'static str,
+        /// The length the solver needs.
+        expected: usize,
+        /// The length given.
+        got: usize,
+    },
     /// The mesh geometry is invalid at this degree.
     #[error(transparent)]
     Mesh(#[from] crate::mesh::MeshError),

@@ -1,6 +1,7 @@
 //! Equations of state $p(\rho, e)$.
 
 use super::MaterialError;
+use super::validate::{non_negative, param, positive};
 use crate::real::Real;
 use num_dual::Dual64;
 
@@ -11,7 +12,11 @@ pub trait EquationOfState: Send + Sync {
     fn name(&self) -> &str;
     /// Reference (zero-pressure) density (kg/m³).
     fn reference_density(&self) -> f64;
-    /// $p(\rho, e)$; an error outside the model's domain.
+    /// Checks the parameters: an error naming the first one out of its range.
+    fn validate(&self) -> Result<(), MaterialError>;
+    /// $p(\rho, e)$; an error for invalid parameters ([`EquationOfState::validate`])
+    /// and outside the model's domain (non-finite input, $\rho \le 0$, and each
+    /// model's own limits).
     fn pressure<T: Real>(&self, rho: T, e: T) -> Result<T, MaterialError>;
     /// Adiabatic sound speed $c^2 = \partial_\rho p|_e + (p/\rho^2)\,\partial_e p|_\rho$,
     /// by forward-mode differentiation of [`EquationOfState::pressure`].
@@ -31,23 +36,39 @@ pub trait EquationOfState: Send + Sync {
             })
         }
     }
-    /// Temperature (K), where the model defines it.
-    fn temperature(&self, _rho: f64, _e: f64) -> Option<f64> {
-        None
+    /// Temperature (K), where the model defines it (`Ok(None)` where it does
+    /// not); an error where the state is outside the model's domain, so a
+    /// returned temperature is always positive.
+    fn temperature(&self, _rho: f64, _e: f64) -> Result<Option<f64>, MaterialError> {
+        Ok(None)
     }
 }
 
+fn out_of_domain(name: &str, reason: String, rho: f64, e: f64) -> MaterialError {
+    MaterialError::OutOfDomain { material: name.into(), reason, density: rho, energy: e }
+}
+
 fn check_rho<T: Real>(name: &str, rho: T, e: T) -> Result<(), MaterialError> {
-    if rho.value() > 0.0 && rho.is_finite() && e.is_finite() {
-        Ok(())
-    } else {
-        Err(MaterialError::OutOfDomain {
-            material: name.into(),
-            reason: "density must be positive and finite".into(),
-            density: rho.value(),
-            energy: e.value(),
-        })
+    if !(rho.value() > 0.0 && rho.is_finite()) {
+        return Err(out_of_domain(name, "density must be positive and finite".into(), rho.value(), e.value()));
     }
+    if !e.is_finite() {
+        return Err(out_of_domain(name, "specific internal energy must be finite".into(), rho.value(), e.value()));
+    }
+    Ok(())
+}
+
+/// The ideal-gas and stiffened-gas energy bound: $e \ge 0$ (Pa-free form).
+fn check_energy_non_negative<T: Real>(name: &str, rho: T, e: T) -> Result<(), MaterialError> {
+    if e.value() < 0.0 {
+        return Err(out_of_domain(
+            name,
+            "specific internal energy must be >= 0 (the model's absolute energy)".into(),
+            rho.value(),
+            e.value(),
+        ));
+    }
+    Ok(())
 }
 
 /// Ideal gas $p = (\gamma - 1)\rho e$, $T = e / c_v$.
@@ -68,17 +89,28 @@ impl EquationOfState for IdealGasEos {
     fn reference_density(&self) -> f64 {
         self.rho_ref
     }
+    fn validate(&self) -> Result<(), MaterialError> {
+        param(self.name(), "gamma", self.gamma, self.gamma > 1.0 && self.gamma.is_finite(), "> 1 and finite")?;
+        positive(self.name(), "cv", self.cv)?;
+        positive(self.name(), "rho_ref", self.rho_ref)
+    }
     fn pressure<T: Real>(&self, rho: T, e: T) -> Result<T, MaterialError> {
+        self.validate()?;
         check_rho(self.name(), rho, e)?;
+        check_energy_non_negative(self.name(), rho, e)?;
         Ok(T::c(self.gamma - 1.0) * rho * e)
     }
-    fn temperature(&self, _rho: f64, e: f64) -> Option<f64> {
-        Some(e / self.cv)
+    fn temperature(&self, rho: f64, e: f64) -> Result<Option<f64>, MaterialError> {
+        self.pressure(rho, e)?;
+        Ok(Some(e / self.cv))
     }
 }
 
 /// Stiffened gas $p = (\gamma - 1)\rho e - \gamma p_\infty$ (Harlow & Amsden
 /// 1971; for water $\gamma \approx 4.4$, $p_\infty \approx 6\times10^8$ Pa).
+/// Its domain is $p > -p_\infty$ (equivalently $\rho e > p_\infty$), where
+/// $c^2 = \gamma (p + p_\infty)/\rho$ is positive; below that the model
+/// has no sound speed (cavitation) and the pressure is an error.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StiffenedGas {
     /// Name.
@@ -98,20 +130,43 @@ impl EquationOfState for StiffenedGas {
     fn reference_density(&self) -> f64 {
         self.rho_ref
     }
+    fn validate(&self) -> Result<(), MaterialError> {
+        param(&self.name, "gamma", self.gamma, self.gamma > 1.0 && self.gamma.is_finite(), "> 1 and finite")?;
+        non_negative(&self.name, "p_inf", self.p_inf)?;
+        positive(&self.name, "rho_ref", self.rho_ref)
+    }
     fn pressure<T: Real>(&self, rho: T, e: T) -> Result<T, MaterialError> {
+        self.validate()?;
         check_rho(&self.name, rho, e)?;
+        check_energy_non_negative(&self.name, rho, e)?;
+        if (rho * e).value() <= self.p_inf {
+            return Err(out_of_domain(
+                &self.name,
+                format!("rho e must exceed p_inf = {:e} Pa (p > -p_inf, the cavitation limit)", self.p_inf),
+                rho.value(),
+                e.value(),
+            ));
+        }
         Ok(T::c(self.gamma - 1.0) * rho * e - T::c(self.gamma * self.p_inf))
     }
 }
 
 /// Mie–Grüneisen with a linear $U_s = c_0 + s\,u_p$ Hugoniot as reference
-/// and $\Gamma\rho = \Gamma_0\rho_0$: with $\mu = \rho/\rho_0 - 1$,
-/// $$p = \frac{\rho_0 c_0^2 \mu (1 + \mu)}{(1 - (s - 1)\mu)^2}\Big(1 - \frac{\Gamma_0 \mu}{2}\Big) + \Gamma_0 \rho_0 e\quad(\mu > 0),
+/// and $\Gamma\rho = \Gamma_0\rho_0$. With $\mu = \rho/\rho_0 - 1$ and
+/// $\eta = 1 - \rho_0/\rho = \mu/(1 + \mu)$, the Hugoniot is
+/// $p_H = \rho_0 c_0^2\mu(1+\mu)/(1 - (s-1)\mu)^2$ with energy
+/// $e_H = p_H\eta/(2\rho_0)$ (Rankine–Hugoniot from the reference state at rest),
+/// and $p = p_H + \Gamma_0\rho_0(e - e_H)$ gives
+/// $$p = \frac{\rho_0 c_0^2 \mu (1 + \mu)}{(1 - (s - 1)\mu)^2}\Big(1 - \frac{\Gamma_0 \mu}{2(1 + \mu)}\Big) + \Gamma_0 \rho_0 e\quad(\mu > 0),
 /// \qquad p = \rho_0 c_0^2 \mu + \Gamma_0 \rho_0 e\quad(\mu \le 0),$$
-/// the usual hydrocode form (e.g. LS-DYNA `*EOS_GRUNEISEN` with $S_2 = S_3 = 0$,
-/// $a = 0$). The compression branch is singular at $\mu = 1/(s - 1)$; states
-/// beyond 95 % of that compression are an error. $T = T_0 + e / c_v$ with $e$
-/// measured from the reference state.
+/// the usual hydrocode form (LS-DYNA `*EOS_GRUNEISEN` with $S_2 = S_3 = 0$,
+/// $a = 0$: numerator $\rho_0 c_0^2\mu[1 + (1 - \Gamma_0/2)\mu]$; Meyers,
+/// *Dynamic Behavior of Materials*, 1994, §5.5). The compression branch is
+/// singular at $\mu = 1/(s - 1)$; states beyond 95 % of that compression are
+/// an error, and so are compressions with $\Gamma_0\eta \ge 2$, where the
+/// cold-curve factor would reverse the sign of the pressure. $T = T_0 + e / c_v$
+/// with $e$ measured from the reference state, so $e < -c_v T_0$ (below 0 K)
+/// is an error.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MieGruneisen {
     /// Name.
@@ -137,27 +192,55 @@ impl EquationOfState for MieGruneisen {
     fn reference_density(&self) -> f64 {
         self.rho0
     }
+    fn validate(&self) -> Result<(), MaterialError> {
+        positive(&self.name, "rho0", self.rho0)?;
+        positive(&self.name, "c0", self.c0)?;
+        non_negative(&self.name, "s", self.s)?;
+        non_negative(&self.name, "gamma0", self.gamma0)?;
+        positive(&self.name, "cv", self.cv)?;
+        positive(&self.name, "t0", self.t0)
+    }
     fn pressure<T: Real>(&self, rho: T, e: T) -> Result<T, MaterialError> {
+        self.validate()?;
         check_rho(&self.name, rho, e)?;
+        if e.value() < -self.cv * self.t0 {
+            return Err(out_of_domain(
+                &self.name,
+                format!("energy below the 0 K limit -cv T0 = {:e} J/kg", -self.cv * self.t0),
+                rho.value(),
+                e.value(),
+            ));
+        }
         let mu = rho / T::c(self.rho0) - T::one();
         let k = T::c(self.rho0 * self.c0 * self.c0);
         let thermal = T::c(self.gamma0 * self.rho0) * e;
         if mu.value() <= 0.0 {
             return Ok(k * mu + thermal);
         }
-        let den = T::one() - T::c(self.s - 1.0) * mu;
         if self.s > 1.0 && mu.value() >= 0.95 / (self.s - 1.0) {
-            return Err(MaterialError::OutOfDomain {
-                material: self.name.clone(),
-                reason: format!("compression mu = {:.3} beyond 95% of the Hugoniot singularity 1/(s-1)", mu.value()),
-                density: rho.value(),
-                energy: e.value(),
-            });
+            return Err(out_of_domain(
+                &self.name,
+                format!("compression mu = {:.3} beyond 95% of the Hugoniot singularity 1/(s-1)", mu.value()),
+                rho.value(),
+                e.value(),
+            ));
         }
-        Ok(k * mu * (T::one() + mu) / (den * den) * (T::one() - T::c(0.5 * self.gamma0) * mu) + thermal)
+        let eta = mu / (T::one() + mu);
+        if self.gamma0 * eta.value() >= 2.0 {
+            return Err(out_of_domain(
+                &self.name,
+                format!("compression eta = {:.3} with Gamma0 eta >= 2 reverses the cold-curve pressure", eta.value()),
+                rho.value(),
+                e.value(),
+            ));
+        }
+        let den = T::one() - T::c(self.s - 1.0) * mu;
+        let p_h = k * mu * (T::one() + mu) / (den * den);
+        Ok(p_h * (T::one() - T::c(0.5 * self.gamma0) * eta) + thermal)
     }
-    fn temperature(&self, _rho: f64, e: f64) -> Option<f64> {
-        Some(self.t0 + e / self.cv)
+    fn temperature(&self, rho: f64, e: f64) -> Result<Option<f64>, MaterialError> {
+        self.pressure(rho, e)?;
+        Ok(Some(self.t0 + e / self.cv))
     }
 }
 
@@ -186,7 +269,14 @@ impl EquationOfState for Jh2Polynomial {
     fn reference_density(&self) -> f64 {
         self.rho0
     }
+    fn validate(&self) -> Result<(), MaterialError> {
+        positive(&self.name, "rho0", self.rho0)?;
+        positive(&self.name, "k1", self.k1)?;
+        super::validate::finite(&self.name, "k2", self.k2)?;
+        super::validate::finite(&self.name, "k3", self.k3)
+    }
     fn pressure<T: Real>(&self, rho: T, e: T) -> Result<T, MaterialError> {
+        self.validate()?;
         check_rho(&self.name, rho, e)?;
         let mu = rho / T::c(self.rho0) - T::one();
         Ok(if mu.value() > 0.0 {

@@ -20,6 +20,7 @@ mod eos;
 pub mod hugoniot;
 mod point_update;
 mod strength;
+mod validate;
 
 pub use eos::{EquationOfState, IdealGasEos, Jh2Polynomial, MieGruneisen, StiffenedGas};
 pub use point_update::{MaterialPoint, PointUpdateInfo, ThermalProperties, update_material_point};
@@ -31,6 +32,7 @@ use thiserror::Error;
 
 /// Errors of material evaluation, naming the material and the state.
 #[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum MaterialError {
     /// The state lies outside the model's domain (e.g. beyond the Hugoniot singularity).
     #[error("{material}: {reason} (density {density} kg/m^3, energy {energy} J/kg)")]
@@ -54,6 +56,18 @@ pub enum MaterialError {
         /// What is wrong.
         reason: String,
     },
+    /// A state or step input (temperature, strain rate, time step, …) is out of range.
+    #[error("{material}: {quantity} = {value:e} is outside the allowed range ({range})")]
+    InvalidInput {
+        /// Material name.
+        material: String,
+        /// The quantity.
+        quantity: &'static str,
+        /// Its value.
+        value: f64,
+        /// The allowed range.
+        range: &'static str,
+    },
     /// The update produced a non-finite value.
     #[error("{material}: non-finite {what} after the update; state {state:?}")]
     NonFinite {
@@ -61,7 +75,7 @@ pub enum MaterialError {
         material: String,
         /// Which quantity.
         what: &'static str,
-        /// The state (density, energy, temperature, plastic strain, damage, pressure).
+        /// The state (density, energy, temperature, plastic strain, damage, pressure, bulking, deviatoric stress).
         state: Vec<f64>,
     },
 }

@@ -22,6 +22,7 @@
 //! Stress components are Voigt-ordered $(xx, yy, zz, yz, xz, xy)$.
 
 use super::strength::StrengthInput;
+use super::validate::{input, param, positive};
 use super::{EquationOfState, MaterialError, StrengthModel};
 use crate::real::Real;
 
@@ -47,10 +48,13 @@ pub struct MaterialPoint<T> {
 }
 
 impl<T: Real> MaterialPoint<T> {
-    /// An unstressed point at density `rho`, temperature `t`.
-    pub fn at_rest(rho: f64, t: f64) -> Self {
+    /// An unstressed point at density `rho` (kg/m³) and temperature `t` (K),
+    /// both positive and finite (else an error naming the one that is not).
+    pub fn at_rest(rho: f64, t: f64) -> Result<Self, MaterialError> {
+        input("material point", "density (kg/m^3)", rho, rho > 0.0 && rho.is_finite(), "> 0 and finite")?;
+        input("material point", "temperature (K)", t, t > 0.0 && t.is_finite(), "> 0 and finite")?;
         let z = T::zero();
-        Self {
+        Ok(Self {
             density: T::c(rho),
             energy: z,
             temperature: T::c(t),
@@ -59,7 +63,7 @@ impl<T: Real> MaterialPoint<T> {
             damage: z,
             pressure: z,
             bulking: z,
-        }
+        })
     }
 
     /// Von Mises equivalent stress $\sqrt{3/2\,s:s}$.
@@ -104,7 +108,62 @@ pub struct ThermalProperties {
     pub taylor_quinney: f64,
 }
 
+impl ThermalProperties {
+    /// Checks $c_p > 0$ and $\chi \in [0, 1]$ for `material`.
+    pub fn validate(&self, material: &str) -> Result<(), MaterialError> {
+        positive(material, "cp", self.cp)?;
+        param(material, "taylor_quinney", self.taylor_quinney, (0.0..=1.0).contains(&self.taylor_quinney), "in [0, 1]")
+    }
+}
+
+/// Largest strain increment $\max_{ij}|L_{ij}|\,\Delta t$ one update accepts.
+/// The hypoelastic update with radial return is a small-increment scheme
+/// (first order in the increment); explicit hydrocodes under their CFL limit
+/// take increments far below this, so a larger one is a caller error
+/// (typically a time step in the wrong unit), not a state to integrate.
+pub const MAX_STRAIN_INCREMENT: f64 = 0.1;
+
+fn check_point<T: Real>(material: &str, pt: &MaterialPoint<T>) -> Result<(), MaterialError> {
+    let v = |x: T| x.value();
+    input(
+        material,
+        "density (kg/m^3)",
+        v(pt.density),
+        pt.density.value() > 0.0 && pt.density.is_finite(),
+        "> 0 and finite",
+    )?;
+    input(material, "energy (J/kg)", v(pt.energy), pt.energy.is_finite(), "finite")?;
+    input(
+        material,
+        "temperature (K)",
+        v(pt.temperature),
+        pt.temperature.value() > 0.0 && pt.temperature.is_finite(),
+        "> 0 and finite",
+    )?;
+    input(
+        material,
+        "plastic strain",
+        v(pt.plastic_strain),
+        pt.plastic_strain.value() >= 0.0 && pt.plastic_strain.is_finite(),
+        ">= 0 and finite",
+    )?;
+    input(material, "damage", v(pt.damage), (0.0..=1.0).contains(&pt.damage.value()), "[0, 1]")?;
+    input(material, "pressure (Pa)", v(pt.pressure), pt.pressure.is_finite(), "finite")?;
+    input(material, "bulking pressure (Pa)", v(pt.bulking), pt.bulking.is_finite(), "finite")?;
+    for s in &pt.stress_dev {
+        input(material, "deviatoric stress (Pa)", v(*s), s.is_finite(), "finite")?;
+    }
+    Ok(())
+}
+
 /// Advances `pt` by `dt` (s) under the velocity gradient `l[i][j]` $= \partial v_i/\partial x_j$ (1/s).
+///
+/// Checked first, each an error naming the quantity: the models' parameters
+/// and the thermal properties; `dt` positive and finite; `l` finite with a
+/// strain increment $\max|L_{ij}|\Delta t \le$ [`MAX_STRAIN_INCREMENT`]; the
+/// point's state (positive density and temperature, finite energy, stress
+/// and pressure, plastic strain $\ge 0$, damage in $[0, 1]$). On any error
+/// `pt` is left as it was.
 pub fn update_material_point<T: Real, E: EquationOfState, S: StrengthModel>(
     eos: &E,
     strength: &S,
@@ -113,6 +172,26 @@ pub fn update_material_point<T: Real, E: EquationOfState, S: StrengthModel>(
     dt: T,
     pt: &mut MaterialPoint<T>,
 ) -> Result<PointUpdateInfo, MaterialError> {
+    let name = strength.name();
+    eos.validate()?;
+    strength.validate()?;
+    thermal.validate(name)?;
+    input(name, "time step dt (s)", dt.value(), dt.value() > 0.0 && dt.is_finite(), "> 0 and finite")?;
+    let mut l_max = 0.0f64;
+    for row in l {
+        for x in row {
+            input(name, "velocity gradient (1/s)", x.value(), x.is_finite(), "finite")?;
+            l_max = l_max.max(x.value().abs());
+        }
+    }
+    input(
+        name,
+        "strain increment max|L| dt",
+        l_max * dt.value(),
+        l_max * dt.value() <= MAX_STRAIN_INCREMENT,
+        "<= MAX_STRAIN_INCREMENT = 0.1",
+    )?;
+    check_point(name, pt)?;
     let half = T::c(0.5);
     let d: [[T; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| half * (l[i][j] + l[j][i])));
     let w: [[T; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| half * (l[i][j] - l[j][i])));
@@ -154,30 +233,32 @@ pub fn update_material_point<T: Real, E: EquationOfState, S: StrengthModel>(
             .sum();
         (T::c(2.0 / 3.0) * dd).sqrt()
     };
-    let input = |eps: T, rate: T| StrengthInput {
+    let state = |eps: T, rate: T| StrengthInput {
         plastic_strain: eps,
         strain_rate: rate,
         temperature: old.temperature,
         pressure: p_est,
         damage: old.damage,
     };
-    let y0 = strength.flow_stress(&input(old.plastic_strain, total_rate));
+    let y0 = strength.flow_stress(&state(old.plastic_strain, total_rate))?;
     let mut info = PointUpdateInfo::default();
     let (s_new, dep, sy) = if s_eq_tr.value() <= y0.value() {
         (s_tr, T::zero(), y0)
     } else {
         // 3. Radial return: f(x) = s_eq_tr - 3 G x - sigma_y(eps + x, x/dt) = 0 on [0, s_eq_tr/(3G)].
-        let f = |x: T| s_eq_tr - T::c(3.0) * g * x - strength.flow_stress(&input(old.plastic_strain + x, x / dt));
-        let (mut a, mut fa) = (T::zero(), f(T::zero()));
-        let (mut b, mut fb) = (s_eq_tr / (T::c(3.0) * g), T::zero());
-        fb = if fb.value() == 0.0 { f(b) } else { fb };
+        let f = |x: T| -> Result<T, MaterialError> {
+            Ok(s_eq_tr - T::c(3.0) * g * x - strength.flow_stress(&state(old.plastic_strain + x, x / dt))?)
+        };
+        let (mut a, mut fa) = (T::zero(), f(T::zero())?);
+        let mut b = s_eq_tr / (T::c(3.0) * g);
+        let mut fb = f(b)?;
         let mut x = b;
         if fa.value() > 0.0 && fb.value() < 0.0 {
             let tol = 1e-13 * b.value().max(f64::MIN_POSITIVE);
             for it in 0..200 {
                 info.iterations = it + 1;
                 let c = (a * fb - b * fa) / (fb - fa);
-                let fc = f(c);
+                let fc = f(c)?;
                 x = c;
                 if fc.value() == 0.0 {
                     break;
@@ -216,7 +297,7 @@ pub fn update_material_point<T: Real, E: EquationOfState, S: StrengthModel>(
     let mut damage = old.damage;
     if dep.value() > 0.0 {
         let triax = if sy.value() > 0.0 { -p_est / sy } else { T::zero() };
-        if let Some(ef) = strength.failure_strain(&input(eps_new, dep / dt), triax) {
+        if let Some(ef) = strength.failure_strain(&state(eps_new, dep / dt), triax)? {
             damage = (damage + dep / ef).min(T::one());
         }
     }
@@ -225,8 +306,8 @@ pub fn update_material_point<T: Real, E: EquationOfState, S: StrengthModel>(
     if let Some((beta, k1)) = strength.bulking()
         && damage.value() > old.damage.value()
     {
-        let before = strength.flow_stress(&StrengthInput { damage: old.damage, ..input(eps_new, dep / dt) });
-        let after = strength.flow_stress(&StrengthInput { damage, ..input(eps_new, dep / dt) });
+        let before = strength.flow_stress(&StrengthInput { damage: old.damage, ..state(eps_new, dep / dt) })?;
+        let after = strength.flow_stress(&StrengthInput { damage, ..state(eps_new, dep / dt) })?;
         let du = (before * before - after * after) / (T::c(6.0) * g);
         if du.value() > 0.0 {
             let mu = rho / T::c(eos.reference_density()) - T::one();
@@ -250,6 +331,19 @@ pub fn update_material_point<T: Real, E: EquationOfState, S: StrengthModel>(
             energy = energy.max(T::zero());
         }
     }
+    let finite = [rho, energy, temperature, eps_new, damage, pressure, bulking].iter().all(|v| v.is_finite())
+        && s_new.iter().all(|v| v.is_finite());
+    if !finite {
+        return Err(MaterialError::NonFinite {
+            material: strength.name().into(),
+            what: "state",
+            state: [rho, energy, temperature, eps_new, damage, pressure, bulking]
+                .iter()
+                .chain(s_new.iter())
+                .map(|v| v.value())
+                .collect(),
+        });
+    }
     *pt = MaterialPoint {
         density: rho,
         energy,
@@ -260,15 +354,6 @@ pub fn update_material_point<T: Real, E: EquationOfState, S: StrengthModel>(
         pressure,
         bulking,
     };
-    let finite = [rho, energy, temperature, eps_new, damage, pressure, bulking].iter().all(|v| v.is_finite())
-        && s_new.iter().all(|v| v.is_finite());
-    if !finite {
-        return Err(MaterialError::NonFinite {
-            material: strength.name().into(),
-            what: "state",
-            state: [rho, energy, temperature, eps_new, damage, pressure].iter().map(|v| v.value()).collect(),
-        });
-    }
     Ok(info)
 }
 

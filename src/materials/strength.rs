@@ -1,6 +1,8 @@
 //! Strength and damage models: flow stress $\sigma_y$ (von Mises equivalent,
 //! Pa) and the failure strain that drives damage $D = \sum \Delta\varepsilon_p/\varepsilon_f$.
 
+use super::MaterialError;
+use super::validate::{finite, input, non_negative, param, positive};
 use crate::real::Real;
 
 /// The state a strength model sees.
@@ -18,18 +20,44 @@ pub struct StrengthInput<T> {
     pub damage: T,
 }
 
+impl<T: Real> StrengthInput<T> {
+    /// Checks the state for `material`: plastic strain and strain rate
+    /// non-negative and finite, temperature positive and finite, pressure
+    /// finite, damage in $[0, 1]$.
+    pub fn check(&self, material: &str) -> Result<(), MaterialError> {
+        let (eps, rate, t, p, d) = (
+            self.plastic_strain.value(),
+            self.strain_rate.value(),
+            self.temperature.value(),
+            self.pressure.value(),
+            self.damage.value(),
+        );
+        input(material, "plastic strain", eps, eps >= 0.0 && eps.is_finite(), ">= 0 and finite")?;
+        input(material, "strain rate (1/s)", rate, rate >= 0.0 && rate.is_finite(), ">= 0 and finite")?;
+        input(material, "temperature (K)", t, t > 0.0 && t.is_finite(), "> 0 and finite")?;
+        input(material, "pressure (Pa)", p, p.is_finite(), "finite")?;
+        input(material, "damage", d, (0.0..=1.0).contains(&d), "[0, 1]")
+    }
+}
+
 /// A strength (and optionally damage) model.
 pub trait StrengthModel: Send + Sync {
     /// Name for messages.
     fn name(&self) -> &str;
     /// Shear modulus $G$ (Pa).
     fn shear_modulus(&self) -> f64;
-    /// Flow stress $\sigma_y \ge 0$ (Pa).
-    fn flow_stress<T: Real>(&self, s: &StrengthInput<T>) -> T;
+    /// Checks the parameters: an error naming the first one out of its range.
+    fn validate(&self) -> Result<(), MaterialError>;
+    /// Flow stress $\sigma_y \ge 0$ (Pa); an error for invalid parameters or
+    /// an invalid state ([`StrengthInput::check`]).
+    fn flow_stress<T: Real>(&self, s: &StrengthInput<T>) -> Result<T, MaterialError>;
     /// Failure strain $\varepsilon_f > 0$ at stress triaxiality $\sigma_m/\sigma_{eq}$,
-    /// or `None` without damage.
-    fn failure_strain<T: Real>(&self, _s: &StrengthInput<T>, _triaxiality: T) -> Option<T> {
-        None
+    /// or `None` without damage; an error for invalid parameters, state or a
+    /// non-finite triaxiality.
+    fn failure_strain<T: Real>(&self, s: &StrengthInput<T>, _triaxiality: T) -> Result<Option<T>, MaterialError> {
+        self.validate()?;
+        s.check(self.name())?;
+        Ok(None)
     }
     /// Most negative pressure the material sustains (Pa, ≤ 0) at damage `d`.
     fn min_pressure(&self, _d: f64) -> f64 {
@@ -59,8 +87,14 @@ impl StrengthModel for ElasticPerfectlyPlastic {
     fn shear_modulus(&self) -> f64 {
         self.shear_modulus
     }
-    fn flow_stress<T: Real>(&self, _s: &StrengthInput<T>) -> T {
-        T::c(self.yield_stress)
+    fn validate(&self) -> Result<(), MaterialError> {
+        positive(&self.name, "shear_modulus", self.shear_modulus)?;
+        non_negative(&self.name, "yield_stress", self.yield_stress)
+    }
+    fn flow_stress<T: Real>(&self, s: &StrengthInput<T>) -> Result<T, MaterialError> {
+        self.validate()?;
+        s.check(&self.name)?;
+        Ok(T::c(self.yield_stress))
     }
 }
 
@@ -85,8 +119,12 @@ pub struct JohnsonCookDamage {
 /// $\sigma_y = (A + B\varepsilon_p^n)(1 + C\ln\dot\varepsilon^*)(1 - T^{*m})$,
 /// $\dot\varepsilon^* = \max(\dot\varepsilon/\dot\varepsilon_0, 1)$ (rates below the
 /// reference rate do not soften, the LS-DYNA convention), $T^* = (T - T_r)/(T_m - T_r)$
-/// clamped to $[0, 1]$ (no strength at and above melt). Johnson & Cook,
-/// 7th Int. Symp. Ballistics (1983) 541–547.
+/// clamped to $[0, 1]$ (no strength at and above melt, no extra hardening
+/// below $T_r$). Johnson & Cook, 7th Int. Symp. Ballistics (1983) 541–547.
+///
+/// Parameters: $A, B, C \ge 0$, $n, m > 0$, $0 < T_r < T_m$, $\dot\varepsilon_0 > 0$,
+/// $G > 0$, damage constants finite. The failure strain is floored at 1e-6
+/// (a negative product of the damage factors means immediate failure).
 #[derive(Clone, Debug, PartialEq)]
 pub struct JohnsonCook {
     /// Name.
@@ -129,23 +167,46 @@ impl StrengthModel for JohnsonCook {
     fn shear_modulus(&self) -> f64 {
         self.shear_modulus
     }
-    fn flow_stress<T: Real>(&self, s: &StrengthInput<T>) -> T {
-        if s.damage.value() >= 1.0 {
-            return T::zero();
+    fn validate(&self) -> Result<(), MaterialError> {
+        let name = &self.name;
+        positive(name, "shear_modulus", self.shear_modulus)?;
+        non_negative(name, "a", self.a)?;
+        non_negative(name, "b", self.b)?;
+        positive(name, "n", self.n)?;
+        non_negative(name, "c", self.c)?;
+        positive(name, "m", self.m)?;
+        positive(name, "t_ref", self.t_ref)?;
+        param(name, "t_melt", self.t_melt, self.t_melt > self.t_ref && self.t_melt.is_finite(), "> t_ref and finite")?;
+        positive(name, "rate_ref", self.rate_ref)?;
+        if let Some(d) = &self.damage {
+            for (field, v) in [("d1", d.d1), ("d2", d.d2), ("d3", d.d3), ("d4", d.d4), ("d5", d.d5)] {
+                finite(name, field, v)?;
+            }
         }
-        let eps = s.plastic_strain.max(T::zero());
+        Ok(())
+    }
+    fn flow_stress<T: Real>(&self, s: &StrengthInput<T>) -> Result<T, MaterialError> {
+        self.validate()?;
+        s.check(&self.name)?;
+        if s.damage.value() >= 1.0 {
+            return Ok(T::zero());
+        }
+        let eps = s.plastic_strain;
         let hard = T::c(self.a) + T::c(self.b) * if eps.value() > 0.0 { eps.powf(self.n) } else { T::zero() };
         let rate = T::one() + T::c(self.c) * self.log_rate(s.strain_rate);
         let ts = self.homologous(s.temperature);
         let thermal = T::one() - if ts.value() > 0.0 { ts.powf(self.m) } else { T::zero() };
-        (hard * rate * thermal).max(T::zero())
+        Ok(hard * rate * thermal)
     }
-    fn failure_strain<T: Real>(&self, s: &StrengthInput<T>, triax: T) -> Option<T> {
-        let d = self.damage?;
+    fn failure_strain<T: Real>(&self, s: &StrengthInput<T>, triax: T) -> Result<Option<T>, MaterialError> {
+        self.validate()?;
+        s.check(&self.name)?;
+        input(&self.name, "triaxiality", triax.value(), triax.is_finite(), "finite")?;
+        let Some(d) = self.damage else { return Ok(None) };
         let ef = (T::c(d.d1) + T::c(d.d2) * (T::c(d.d3) * triax).exp())
             * (T::one() + T::c(d.d4) * self.log_rate(s.strain_rate))
             * (T::one() + T::c(d.d5) * self.homologous(s.temperature));
-        Some(ef.max(T::c(1e-6)))
+        Ok(Some(ef.max(T::c(1e-6))))
     }
     fn min_pressure(&self, d: f64) -> f64 {
         if d >= 1.0 { 0.0 } else { f64::NEG_INFINITY }
@@ -161,6 +222,10 @@ impl StrengthModel for JohnsonCook {
 /// $\varepsilon^f_p = D_1 (P^* + T^*)^{D_2}$ (at least `eps_f_min`); bulking
 /// factor $\beta$. As in LS-DYNA, HEL and $P_{HEL}$ are taken as given
 /// normalisers (many published sets are not self-consistent).
+///
+/// Parameters: $0 < P_{HEL} <$ HEL, $A, B, C, M, N, D_1, D_2 \ge 0$,
+/// $T \ge 0$, $\sigma^*_{f,\max} > 0$, $\varepsilon_{f,\min} \ge 0$,
+/// $\beta \in [0, 1]$, $K_1 > 0$, $\dot\varepsilon_0 > 0$, $G > 0$.
 #[derive(Clone, Debug, PartialEq)]
 pub struct JohnsonHolmquist2 {
     /// Name.
@@ -229,17 +294,44 @@ impl StrengthModel for JohnsonHolmquist2 {
     fn shear_modulus(&self) -> f64 {
         self.shear_modulus
     }
-    fn flow_stress<T: Real>(&self, s: &StrengthInput<T>) -> T {
+    fn validate(&self) -> Result<(), MaterialError> {
+        let name = &self.name;
+        positive(name, "shear_modulus", self.shear_modulus)?;
+        positive(name, "p_hel", self.p_hel)?;
+        param(name, "hel", self.hel, self.hel > self.p_hel && self.hel.is_finite(), "> p_hel and finite")?;
+        for (field, v) in [
+            ("a", self.a),
+            ("b", self.b),
+            ("c", self.c),
+            ("m", self.m),
+            ("n", self.n),
+            ("d1", self.d1),
+            ("d2", self.d2),
+            ("tensile_strength", self.tensile_strength),
+            ("eps_f_min", self.eps_f_min),
+        ] {
+            non_negative(name, field, v)?;
+        }
+        positive(name, "sf_max", self.sf_max)?;
+        param(name, "beta", self.beta, (0.0..=1.0).contains(&self.beta), "in [0, 1]")?;
+        positive(name, "k1", self.k1)?;
+        positive(name, "rate_ref", self.rate_ref)
+    }
+    fn flow_stress<T: Real>(&self, s: &StrengthInput<T>) -> Result<T, MaterialError> {
+        self.validate()?;
+        s.check(&self.name)?;
         let ps = s.pressure / T::c(self.p_hel);
-        let d = s.damage.max(T::zero()).min(T::one());
+        let d = s.damage;
         let si = self.intact(ps, s.strain_rate);
         let sf = self.fractured(ps, s.strain_rate);
-        ((si - d * (si - sf)) * T::c(self.sigma_hel())).max(T::zero())
+        Ok(((si - d * (si - sf)) * T::c(self.sigma_hel())).max(T::zero()))
     }
-    fn failure_strain<T: Real>(&self, s: &StrengthInput<T>, _triax: T) -> Option<T> {
+    fn failure_strain<T: Real>(&self, s: &StrengthInput<T>, _triax: T) -> Result<Option<T>, MaterialError> {
+        self.validate()?;
+        s.check(&self.name)?;
         let x = s.pressure / T::c(self.p_hel) + T::c(self.tensile_strength / self.p_hel);
         let ef = if x.value() > 0.0 { T::c(self.d1) * x.powf(self.d2) } else { T::zero() };
-        Some(ef.max(T::c(self.eps_f_min.max(1e-12))))
+        Ok(Some(ef.max(T::c(self.eps_f_min.max(1e-12)))))
     }
     fn min_pressure(&self, d: f64) -> f64 {
         -self.tensile_strength * (1.0 - d.clamp(0.0, 1.0))

@@ -652,7 +652,9 @@ pub(crate) fn integrate_view<S: OdeSystem>(
                 };
                 let t_root = t0 + theta * (t1 - t0);
                 dense_output(m, &v.dense_view(), t_root, &mut ws.dense);
-                if ev.accept(i, t_root, &ws.dense) && first.is_none_or(|(th, _)| theta < th) {
+                // Crossings within twice the location tolerance of an earlier-indexed one are
+                // simultaneous with it (each is located to `tol`); the lowest index wins.
+                if ev.accept(i, t_root, &ws.dense) && first.is_none_or(|(th, _)| theta < th - 2.0 * tol) {
                     first = Some((theta, i));
                 }
             }

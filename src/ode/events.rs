@@ -4,7 +4,9 @@
 //! A crossing in a step is a sign change of $g_i$ between the step's ends
 //! (or $g_i$ reaching zero). It is located by the Illinois variant of regula
 //! falsi (Dowell & Jarratt, BIT 11 (1971) 168–174) on $\theta \in [0, 1]$ to
-//! the time tolerance; the earliest accepted crossing of all events wins.
+//! the time tolerance; the earliest accepted crossing of all events wins, and
+//! crossings within twice that tolerance of each other are simultaneous: the
+//! lowest event index wins (so a caller orders its events by priority).
 //! [`EventFunction::direction`] filters crossings by sign change and
 //! [`EventFunction::accept`] rejects located crossings, which are then passed
 //! over (no stop, no restart).

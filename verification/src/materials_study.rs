@@ -35,7 +35,7 @@ fn drive<E: EquationOfState, S: StrengthModel>(
     let steps = 400;
     let dt = max_strain / rate / steps as f64;
     let mut l = path_gradient(kind, rate);
-    let mut pt = MaterialPoint::<f64>::at_rest(rho0, t0);
+    let mut pt = MaterialPoint::<f64>::at_rest(rho0, t0).expect("valid point");
     let mut curve = vec![(0.0, 0.0)];
     let mut lateral = 0.3 * rate;
     for k in 1..=steps {
@@ -93,7 +93,7 @@ pub fn materials_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
     for f in &metals {
         for t in &metals {
             for v in [100.0, 200.0, 300.0, 400.0, 500.0, 1000.0] {
-                let r = flyer_plate(&f.hugoniot(), &t.hugoniot(), v);
+                let r = flyer_plate(&f.hugoniot(), &t.hugoniot(), v).expect("valid input");
                 let _ = writeln!(
                     md,
                     "| {} | {} | {v} | {:.3} | {:.1} | {:.2} |",
@@ -114,13 +114,16 @@ pub fn materials_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
         for t in [298.0, 600.0, 1000.0] {
             let mut line = format!("| {} | {t} |", m.strength.name);
             for rate in [1e-3, 1.0, 1e3, 1e6, 1e9] {
-                let s = m.strength.flow_stress(&StrengthInput {
-                    plastic_strain: 0.1,
-                    strain_rate: rate,
-                    temperature: t,
-                    pressure: 0.0,
-                    damage: 0.0,
-                });
+                let s = m
+                    .strength
+                    .flow_stress(&StrengthInput {
+                        plastic_strain: 0.1,
+                        strain_rate: rate,
+                        temperature: t,
+                        pressure: 0.0,
+                        damage: 0.0,
+                    })
+                    .expect("valid input");
                 let _ = write!(line, " {:.1} |", s / 1e6);
                 rows.push(json!({"kind": "jc-flow-stress", "material": m.strength.name, "plastic_strain": 0.1, "strain_rate": rate, "temperature": t, "flow_stress": s}));
             }
@@ -140,6 +143,7 @@ pub fn materials_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
                     },
                     triax,
                 )
+                .expect("valid input")
                 .unwrap_or(f64::NAN);
             rows.push(json!({"kind": "jc-failure-strain", "material": m.strength.name, "triaxiality": triax, "strain_rate": 1.0, "temperature": 298.0, "failure_strain": ef}));
         }

@@ -5,7 +5,9 @@ use crate::studies::ExtraPlot;
 use kinspray::gas::{Keyes, R_AIR, Sutherland, ViscosityLaw};
 use kinspray::ode::{AbmParams, StepControl, StiffnessPolicy};
 use kinspray::particles::drag::{CunninghamConstants, Epstein};
-use kinspray::particles::flow_field::{FlowField, GasState, NozzleJet, StagnationFlow, UniformFlow};
+use kinspray::particles::flow_field::{
+    CHANNEL_WALL_TAG, FlowField, GasState, NOZZLE_WALL_TAG, NozzleJet, StagnationFlow, UniformFlow,
+};
 use kinspray::particles::tracker::{
     DragModel, Outcome, ParticleProps, ParticleStart, TrackerParams, Wall, at_gas_state, inject_on_segment, track,
 };
@@ -27,45 +29,86 @@ pub fn ad_nozzle<V: ViscosityLaw>(viscosity: V) -> NozzleJet<V> {
     NozzleJet::aerosol_deposition(viscosity)
 }
 
-/// Substrate face 10 mm downstream of the throat, 7.5 mm high (centred on the axis).
-fn substrate() -> Vec<Wall> {
-    // From -3.75 mm up to +3.75 mm: the fluid (upstream, -x) lies on the left.
-    vec![Wall { a: [10e-3, -3.75e-3], b: [10e-3, 3.75e-3], tag: "substrate".into() }]
+/// The target: the substrate face 10 mm downstream of the throat, 7.5 mm high
+/// (centred on the axis), its 0.4 mm side faces, and the exposed front face of
+/// the 29.5 mm backplate behind it (ad-process.md). The fluid lies upstream.
+fn target() -> Vec<Wall> {
+    let w = |a: [f64; 2], b: [f64; 2], tag: &str| Wall { a, b, tag: tag.into() };
+    let (x_s, x_b, h_s, h_b) = (10e-3, 10.4e-3, 3.75e-3, 14.75e-3);
+    vec![
+        w([x_s, -h_s], [x_s, h_s], "substrate"),
+        w([x_b, h_s], [x_s, h_s], "substrate-side"),
+        w([x_s, -h_s], [x_b, -h_s], "substrate-side"),
+        w([x_b, h_b], [x_b, h_s], "backplate"),
+        w([x_b, -h_s], [x_b, -h_b], "backplate"),
+    ]
+}
+
+/// Outcomes of one nozzle run.
+pub struct NozzleRun {
+    /// Mean normal impact velocity on the substrate face (m/s).
+    pub mean_normal_velocity: f64,
+    /// Fractions: substrate face, nozzle or channel wall, other walls, left the
+    /// domain box, left the field (past the jet edge), trapped, failed.
+    pub fractions: [f64; 7],
+    /// Particle-steps.
+    pub steps: u64,
+    /// Wall time (s).
+    pub wall_time: f64,
+}
+
+impl NozzleRun {
+    /// Fraction of particles hitting the substrate face.
+    pub fn hit_fraction(&self) -> f64 {
+        self.fractions[0]
+    }
 }
 
 /// Runs `n` particles of diameter `d` through the AD nozzle and jet (exact, or
-/// tabulated on 2048 nodes per side); returns (mean normal impact velocity, hit
-/// fraction, particle-steps, wall time).
-pub fn nozzle_run<V: ViscosityLaw>(
-    viscosity: V,
-    drag: DragModel,
-    d: f64,
-    n: usize,
-    tabulated: bool,
-) -> (f64, f64, u64, f64) {
+/// tabulated on 2048 nodes per side), with the nozzle walls, the substrate and
+/// the backplate as surfaces.
+pub fn nozzle_run<V: ViscosityLaw>(viscosity: V, drag: DragModel, d: f64, n: usize, tabulated: bool) -> NozzleRun {
     let exact = ad_nozzle(viscosity);
-    if tabulated { run_through(&exact.tabulate(2048), drag, d, n) } else { run_through(&exact, drag, d, n) }
+    let mut walls = target();
+    walls.extend(exact.walls());
+    if tabulated {
+        run_through(&exact.tabulate(2048).expect("valid nozzle"), &walls, drag, d, n)
+    } else {
+        run_through(&exact, &walls, drag, d, n)
+    }
 }
 
-fn run_through<F: FlowField<2>>(field: &F, drag: DragModel, d: f64, n: usize) -> (f64, f64, u64, f64) {
+fn run_through<F: FlowField<2>>(field: &F, walls: &[Wall], drag: DragModel, d: f64, n: usize) -> NozzleRun {
     let points = inject_on_segment([-4.8e-3, 0.0], [-4.8e-3, 2.4e-3], n, 10.min(n), 2021);
     let starts = at_gas_state(field, &points).expect("injection inside the nozzle");
     let params = TrackerParams {
         drag,
-        thermal: None,
-        trajectories: None,
         integrator: adaptive(1e-6),
         t_max: 1e-3,
         domain_lower: [-5e-3, -10e-3],
         domain_upper: [12e-3, 10e-3],
+        ..Default::default()
     };
     let t0 = Instant::now();
-    let r =
-        track(field, &substrate(), ParticleProps { diameter: d, density: 3950.0 }, &starts, params).expect("tracking");
-    let wall = t0.elapsed().as_secs_f64();
-    let hits = r.impacts.len() as f64;
-    let mean_vn = if hits > 0.0 { r.impacts.iter().map(|i| i.normal_velocity).sum::<f64>() / hits } else { f64::NAN };
-    (mean_vn, hits / n as f64, r.stats.steps, wall)
+    let r = track(field, walls, ParticleProps { diameter: d, density: 3950.0 }, &starts, params).expect("tracking");
+    let wall_time = t0.elapsed().as_secs_f64();
+    let on_substrate: Vec<f64> = r.impacts.iter().filter(|i| i.tag == "substrate").map(|i| i.normal_velocity).collect();
+    let mean_normal_velocity =
+        if on_substrate.is_empty() { f64::NAN } else { on_substrate.iter().sum::<f64>() / on_substrate.len() as f64 };
+    let mut fractions = [0.0; 7];
+    for o in &r.outcomes {
+        let k = match o {
+            Outcome::Hit { wall } if walls[*wall].tag == "substrate" => 0,
+            Outcome::Hit { wall } if walls[*wall].tag == NOZZLE_WALL_TAG || walls[*wall].tag == CHANNEL_WALL_TAG => 1,
+            Outcome::Hit { .. } => 2,
+            Outcome::LeftDomain => 3,
+            Outcome::LeftField { .. } => 4,
+            Outcome::Trapped => 5,
+            _ => 6,
+        };
+        fractions[k] += 1.0 / n as f64;
+    }
+    NozzleRun { mean_normal_velocity, fractions, steps: r.stats.steps, wall_time }
 }
 
 pub fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
@@ -162,26 +205,40 @@ pub fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
     });
     md.push_str("\n![efficiency](particles-analytic-efficiency.svg)\n");
     // (c) Drag and viscosity law in the nozzle-and-jet field.
-    md.push_str("\n## Drag law and viscosity law in the nozzle-and-jet field\n\nThe AD slit nozzle (660 mbar, 293 K, throat 0.41 mm, 1.33 mbar chamber) with the model jet (15° half-angle, isentropic expansion to the back pressure), alumina particles (3950 kg/m^3) injected at the nozzle inlet (10 evenly spaced, then seeded random), substrate face 10 mm downstream. Mean normal impact velocity (m/s) over 256 particles per size; the model jet has no bow shock, so these are upper estimates.\n\n| d (um) | Henderson/Keyes | Loth/Keyes | Loth/Sutherland | Cunningham/Keyes | Epstein/Keyes |\n|---:|---:|---:|---:|---:|---:|\n");
+    md.push_str("\n## Drag law and viscosity law in the nozzle-and-jet field\n\nThe AD slit nozzle (660 mbar, 293 K, throat 0.41 mm, 1.33 mbar chamber) with the model jet (15° half-angle, isentropic expansion to the back pressure), alumina particles (3950 kg/m^3) injected at the nozzle inlet (10 evenly spaced, then seeded random), the nozzle walls, the substrate face 10 mm downstream (with its side faces and the backplate) as surfaces. Mean normal impact velocity (m/s) on the substrate face over the particles that reach it, of 256 per size; the model jet has no bow shock, so these are upper estimates.\n\n| d (um) | Henderson/Keyes | Loth/Keyes | Loth/Sutherland | Cunningham/Keyes | Epstein/Keyes |\n|---:|---:|---:|---:|---:|---:|\n");
     let mut series: Vec<(String, Vec<(f64, f64)>)> =
         ["Henderson/Keyes", "Loth/Keyes", "Loth/Sutherland", "Cunningham/Keyes", "Epstein/Keyes"]
             .iter()
             .map(|n| (n.to_string(), vec![]))
             .collect();
+    let mut outcome_rows = Vec::new();
     for d_um in [0.25, 0.5, 0.75, 1.0, 2.0] {
         let d = d_um * 1e-6;
-        let vals = [
-            nozzle_run(Keyes::AIR, DragModel::Henderson, d, 256, false).0,
-            nozzle_run(Keyes::AIR, DragModel::Loth, d, 256, false).0,
-            nozzle_run(Sutherland::AIR, DragModel::Loth, d, 256, false).0,
-            nozzle_run(Keyes::AIR, DragModel::Cunningham(CunninghamConstants::DAVIES), d, 256, false).0,
-            nozzle_run(Keyes::AIR, DragModel::Epstein(Epstein::DIFFUSE), d, 256, false).0,
+        let runs = [
+            nozzle_run(Keyes::AIR, DragModel::Henderson, d, 256, false),
+            nozzle_run(Keyes::AIR, DragModel::Loth, d, 256, false),
+            nozzle_run(Sutherland::AIR, DragModel::Loth, d, 256, false),
+            nozzle_run(Keyes::AIR, DragModel::Cunningham(CunninghamConstants::DAVIES), d, 256, false),
+            nozzle_run(Keyes::AIR, DragModel::Epstein(Epstein::DIFFUSE), d, 256, false),
         ];
+        let vals = runs.each_ref().map(|r| r.mean_normal_velocity);
         let _ = writeln!(md, "| {d_um} | {} |", vals.iter().map(|v| format!("{v:.1}")).collect::<Vec<_>>().join(" | "));
         for (k, v) in vals.iter().enumerate() {
             series[k].1.push((d_um, *v));
-            rows.push(json!({"kind": "nozzle-impact", "diameter": d, "model": series[k].0, "mean_normal_velocity": v}));
+            rows.push(json!({"kind": "nozzle-impact", "diameter": d, "model": series[k].0, "mean_normal_velocity": v, "hit_fraction": runs[k].hit_fraction()}));
         }
+        let f = runs[1].fractions;
+        outcome_rows.push(format!(
+            "| {d_um} | {} | {:.1} |",
+            f.iter().map(|x| format!("{x:.3}")).collect::<Vec<_>>().join(" | "),
+            runs[1].mean_normal_velocity
+        ));
+        rows.push(json!({"kind": "nozzle-outcomes", "diameter": d, "model": "Loth/Keyes", "substrate": f[0], "nozzle_wall": f[1], "other_wall": f[2], "left_domain": f[3], "left_field": f[4], "trapped": f[5], "failed": f[6], "mean_normal_velocity": runs[1].mean_normal_velocity}));
+    }
+    md.push_str("\n### Where the particles go (Loth/Keyes, 256 per size)\n\nFractions of all particles: the substrate face; the nozzle or channel wall (the field's streamlines follow the converging walls, v = u (y/h) h'(x), and particles too heavy to follow them hit the wall); other walls (substrate sides, backplate); left the domain box; left the field (past the model jet's edge); trapped; failed. Each row sums to 1. The mean normal velocity is over the substrate-face impacts only.\n\n| d (um) | substrate | nozzle wall | other wall | left domain | left field | trapped | failed | mean v_n (m/s) |\n|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    for r in &outcome_rows {
+        md.push_str(r);
+        md.push('\n');
     }
     plots.push(ExtraPlot::Lines {
         stem: "nozzle".into(),
@@ -193,8 +250,12 @@ pub fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
     md.push_str("\n![nozzle](particles-analytic-nozzle.svg)\n");
     // (d) Scale: 2^20 particles, 1 um, Loth drag, Keyes viscosity, on 1 and 2 threads.
     // The tabulated field against the exact one (4096 particles): same statistics to the tolerance.
-    let (v_exact, f_exact, _, _) = nozzle_run(Keyes::AIR, DragModel::Loth, 1e-6, 4096, false);
-    let (v_tab, f_tab, _, _) = nozzle_run(Keyes::AIR, DragModel::Loth, 1e-6, 4096, true);
+    let (exact, tab) = (
+        nozzle_run(Keyes::AIR, DragModel::Loth, 1e-6, 4096, false),
+        nozzle_run(Keyes::AIR, DragModel::Loth, 1e-6, 4096, true),
+    );
+    let (v_exact, f_exact, v_tab, f_tab) =
+        (exact.mean_normal_velocity, exact.hit_fraction(), tab.mean_normal_velocity, tab.hit_fraction());
     md.push_str("\n## Scale: 2^20 particles through the nozzle and jet\n\n1 um alumina, Loth drag, Keyes viscosity, ABM4 PECE at tolerance 1e-6, through the field tabulated on 2048 nodes per side (`NozzleJet::tabulate`; fourth-order table, relative error 1e-11). ");
     let _ = writeln!(
         md,
@@ -203,7 +264,8 @@ pub fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
     rows.push(json!({"kind": "tabulation", "particles": 4096, "mean_normal_velocity_exact": v_exact, "mean_normal_velocity_tabulated": v_tab, "hit_fraction_exact": f_exact, "hit_fraction_tabulated": f_tab}));
     for threads in [1usize, 2] {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("thread pool");
-        let (_, frac, steps, wall) = pool.install(|| nozzle_run(Keyes::AIR, DragModel::Loth, 1e-6, 1 << 20, true));
+        let run = pool.install(|| nozzle_run(Keyes::AIR, DragModel::Loth, 1e-6, 1 << 20, true));
+        let (frac, steps, wall) = (run.hit_fraction(), run.steps, run.wall_time);
         let _ = writeln!(md, "| {threads} | {wall:.1} | {steps} | {:.3e} | {frac:.4} |", steps as f64 / wall);
         rows.push(json!({"kind": "scale", "particles": 1u64 << 20, "threads": threads, "wall_time": wall, "particle_steps": steps, "hit_fraction": frac}));
     }

@@ -5,11 +5,12 @@
 //! $(\rho, \mathbf v, p)$, $T = p/(\rho R)$, and $\mu(T)$ from a viscosity law.
 //! Where the interpolated state is not admissible ($\rho \le 0$ or $p \le 0$,
 //! possible next to unresolved shocks at high degree) or the point is outside
-//! the mesh, [`FlowField::state`] returns `None` and the tracker flies the
-//! particle ballistically; [`EulerDgField::checked_state`] reports the reason.
+//! the mesh, [`FlowField::state`] returns `None`: the tracker stops a particle
+//! that gets there with `Outcome::LeftField` (its time and position), and
+//! [`EulerDgField::checked_state`] reports the reason.
 
 use super::{FlowField, GasState};
-use crate::dg::{Dg, Sampler, VolumeIntegral};
+use crate::dg::{Dg, DgError, Sampler, VolumeIntegral};
 use crate::equations::{ConservationLaw, Euler, StateError};
 use crate::gas::ViscosityLaw;
 use crate::riemann::NumericalFlux;
@@ -27,14 +28,17 @@ impl<const D: usize, const NV: usize, V: ViscosityLaw> EulerDgField<D, NV, V>
 where
     Euler<D>: ConservationLaw<D, NV>,
 {
-    /// The solution `u` of `dg` (copied), with `viscosity` for $\mu(T)$.
-    pub fn new<F, VI>(dg: &Dg<D, NV, Euler<D>, F, VI>, u: &[[f64; NV]], viscosity: V) -> Self
+    /// The solution `u` of `dg` (copied), with `viscosity` for $\mu(T)$; an
+    /// error if `u` is not a solution of `dg` (length).
+    pub fn new<F, VI>(dg: &Dg<D, NV, Euler<D>, F, VI>, u: &[[f64; NV]], viscosity: V) -> Result<Self, DgError>
     where
         F: NumericalFlux<D, NV, Euler<D>>,
         VI: VolumeIntegral<D, NV, Euler<D>>,
     {
-        assert_eq!(u.len(), dg.n_nodes(), "solution has the wrong length");
-        Self { sampler: Sampler::new(dg), u: u.to_vec(), law: *dg.law(), viscosity }
+        if u.len() != dg.n_nodes() {
+            return Err(DgError::SizeMismatch { what: "u", expected: dg.n_nodes(), got: u.len() });
+        }
+        Ok(Self { sampler: Sampler::new(dg), u: u.to_vec(), law: *dg.law(), viscosity })
     }
 
     /// The state at `x`: `Ok(None)` outside the mesh, an error naming the

@@ -10,14 +10,17 @@
 //!   $\mathbf u = (a x, -a y)$ (Hiemenz inviscid outer flow);
 //! * [`AxisymmetricStagnationFlow`], $\mathbf u = (a x, a y, -2 a z)$ against the
 //!   wall $z = 0$ (3-D);
-//! * [`NozzleJet`]: a quasi-1-D isentropic converging slit nozzle (subsonic
+//! * [`NozzleJet`]: a channel and a quasi-1-D isentropic converging slit nozzle (subsonic
 //!   branch of the area–Mach relation, choked at the throat) feeding a model
 //!   free jet that spreads linearly at a given half-angle and expands
 //!   isentropically (supersonic branch) until it reaches the back pressure,
 //!   then holds that state. The model has no shocks: it underestimates the
 //!   over-expansion of a real under-expanded plume (which reaches Mach ≈ 10 in
 //!   the aerosol-deposition CFD) and is meant only as the cheapest fidelity
-//!   level.
+//!   level. Its velocity carries the transverse component of a slender
+//!   channel, $v = u\,(y/h)\,h'(x)$, so the flow follows the walls, and its
+//!   channel and nozzle walls are surfaces for the tracker
+//!   ([`NozzleJet::walls`]).
 //!
 //! And a computed field: [`EulerDgField`], an Euler DG solution sampled at the
 //! particle position (point location and the DG interpolant, `dg::Sampler`).
@@ -31,7 +34,9 @@ mod dg_field;
 mod nozzle_jet;
 
 pub use dg_field::EulerDgField;
-pub use nozzle_jet::{NozzleJet, TabulatedNozzleJet, area_ratio, mach_from_area_ratio};
+pub use nozzle_jet::{
+    CHANNEL_WALL_TAG, NOZZLE_WALL_TAG, NozzleJet, TabulatedNozzleJet, area_ratio, mach_from_area_ratio,
+};
 
 /// The gas state at a point (SI).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -52,6 +57,13 @@ pub struct GasState<const D: usize> {
 pub trait FlowField<const D: usize>: Sync {
     /// The state at `x` (m) and `t` (s), or `None` outside the field.
     fn state(&self, x: &[f64; D], t: f64) -> Option<GasState<D>>;
+    /// Whether `x` lies in the field at `t`: exactly where
+    /// [`FlowField::state`] is `Some` (the default asks it; fields override it
+    /// with a cheaper test). The tracker ends a particle that leaves the field
+    /// with `Outcome::LeftField`.
+    fn contains(&self, x: &[f64; D], t: f64) -> bool {
+        self.state(x, t).is_some()
+    }
     /// Ratio of specific heats.
     fn gamma(&self) -> f64;
     /// Specific gas constant (J/(kg K)).

@@ -1,5 +1,20 @@
 //! The quasi-1-D nozzle feeding a model free jet, exact and tabulated.
 //!
+//! Geometry (planar, symmetric about $y = 0$, flow along $+x$, throat at
+//! $x = 0$): a straight channel of half-height $h_\mathrm{in}$ for
+//! $-L - L_c \le x < -L$, the linear constriction to the throat half-height
+//! $h_t$ for $-L \le x \le 0$, and the model jet, whose edge spreads as
+//! $h(x) = h_t + x\tan\theta$. The gas state is that of quasi-one-dimensional
+//! isentropic flow at the local area ratio $h(x)/h_t$, and the velocity
+//! carries the transverse component of a slender channel whose streamlines
+//! keep their fraction of the local half-height, $y/h(x) = \text{const}$:
+//! $$v = u\,\frac{y}{h(x)}\,h'(x),$$
+//! so that the flow is tangent to the walls at $|y| = h$ (zero in the
+//! channel, converging in the nozzle, diverging in the jet). The walls of the
+//! channel and of the nozzle are [`Wall`]s for the tracker
+//! ([`NozzleJet::walls`]); outside the jet edge there is no field (a particle
+//! that leaves it ends with `Outcome::LeftField`).
+//!
 //! Isentropic relations: $T_0/T = 1 + \tfrac{\gamma-1}{2}M^2$,
 //! $p_0/p = (T_0/T)^{\gamma/(\gamma-1)}$,
 //! $A/A^* = \frac1M\big[\tfrac{2}{\gamma+1}(1 + \tfrac{\gamma-1}{2}M^2)\big]^{\frac{\gamma+1}{2(\gamma-1)}}$
@@ -7,6 +22,65 @@
 
 use super::{FlowField, GasState};
 use crate::gas::ViscosityLaw;
+use crate::particles::tracker::{TrackerError, Wall};
+
+/// Tag of the channel walls in [`NozzleJet::walls`].
+pub const CHANNEL_WALL_TAG: &str = "channel-wall";
+/// Tag of the nozzle (constriction) walls in [`NozzleJet::walls`].
+pub const NOZZLE_WALL_TAG: &str = "nozzle-wall";
+
+/// The slit geometry shared by the exact and the tabulated field.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct SlitGeometry {
+    channel_length: f64,
+    nozzle_length: f64,
+    inlet_half_height: f64,
+    throat_half_height: f64,
+    tan_spread: f64,
+}
+
+impl SlitGeometry {
+    fn half_height(&self, x: f64) -> f64 {
+        if x < -self.nozzle_length {
+            self.inlet_half_height
+        } else if x <= 0.0 {
+            let s = (x + self.nozzle_length) / self.nozzle_length;
+            self.inlet_half_height + (self.throat_half_height - self.inlet_half_height) * s
+        } else {
+            self.throat_half_height + x * self.tan_spread
+        }
+    }
+    fn slope(&self, x: f64) -> f64 {
+        if x < -self.nozzle_length {
+            0.0
+        } else if x <= 0.0 {
+            (self.throat_half_height - self.inlet_half_height) / self.nozzle_length
+        } else {
+            self.tan_spread
+        }
+    }
+    fn contains(&self, x: &[f64; 2]) -> bool {
+        x[0] >= -self.nozzle_length - self.channel_length && x[1].abs() <= self.half_height(x[0])
+    }
+    /// Transverse velocity of the slender-channel streamlines.
+    fn transverse(&self, x: &[f64; 2], u: f64) -> f64 {
+        u * x[1] / self.half_height(x[0]) * self.slope(x[0])
+    }
+    fn walls(&self) -> Vec<Wall> {
+        let (l, lc, hi, ht) =
+            (self.nozzle_length, self.channel_length, self.inlet_half_height, self.throat_half_height);
+        let x0 = -l - lc;
+        // Fluid on the left of a -> b: the upper walls run upstream, the lower ones downstream.
+        let mut w = Vec::with_capacity(4);
+        if lc > 0.0 {
+            w.push(Wall { a: [-l, hi], b: [x0, hi], tag: CHANNEL_WALL_TAG.into() });
+            w.push(Wall { a: [x0, -hi], b: [-l, -hi], tag: CHANNEL_WALL_TAG.into() });
+        }
+        w.push(Wall { a: [0.0, ht], b: [-l, hi], tag: NOZZLE_WALL_TAG.into() });
+        w.push(Wall { a: [-l, -hi], b: [0.0, -ht], tag: NOZZLE_WALL_TAG.into() });
+        w
+    }
+}
 
 /// $A/A^*$ at Mach `m`.
 pub fn area_ratio(m: f64, gamma: f64) -> f64 {
@@ -55,8 +129,9 @@ pub fn mach_from_area_ratio(ratio: f64, gamma: f64, supersonic: bool) -> f64 {
     m
 }
 
-/// A converging slit nozzle (planar, half-heights, symmetric about $y = 0$)
-/// feeding a model free jet; the flow runs along $+x$, the throat at $x = 0$.
+/// A channel and converging slit nozzle (planar, half-heights, symmetric
+/// about $y = 0$) feeding a model free jet; the flow runs along $+x$, the
+/// throat at $x = 0$ (module docs: geometry and the transverse velocity).
 #[derive(Clone, Debug)]
 pub struct NozzleJet<V> {
     /// Total pressure (Pa).
@@ -69,7 +144,9 @@ pub struct NozzleJet<V> {
     pub gamma: f64,
     /// $R$ (J/(kg K)).
     pub r_gas: f64,
-    /// Inlet half-height (m), at $x = -L$.
+    /// Length $L_c$ of the straight channel upstream of the constriction (m; 0 for none).
+    pub channel_length: f64,
+    /// Channel and nozzle-inlet half-height (m), at $x \le -L$.
     pub inlet_half_height: f64,
     /// Throat half-height (m).
     pub throat_half_height: f64,
@@ -82,10 +159,11 @@ pub struct NozzleJet<V> {
 }
 
 impl<V: ViscosityLaw> NozzleJet<V> {
-    /// The aerosol-deposition setup (`shared/reference/ad-process.md`): 660 mbar
-    /// total pressure, 293 K, 1.33 mbar chamber, air; channel half-height
-    /// 2.475 mm, throat half-height 0.205 mm (0.41 mm slit), 4.83 mm linear
-    /// constriction; model jet half-angle 15° (a modelling choice, not from the study).
+    /// The aerosol-deposition setup (the study's stage 1, restated in
+    /// `docs/theory/particles.md`): 660 mbar total pressure, 293 K, 1.33 mbar
+    /// chamber, air; channel 220.87 mm long with half-height 2.475 mm, throat
+    /// half-height 0.205 mm (0.41 mm slit), 4.83 mm linear constriction; model
+    /// jet half-angle 15° (a modelling choice, not from the study).
     pub fn aerosol_deposition(viscosity: V) -> Self {
         NozzleJet {
             p0: 66_000.0,
@@ -93,6 +171,7 @@ impl<V: ViscosityLaw> NozzleJet<V> {
             back_pressure: 133.0,
             gamma: 1.4,
             r_gas: crate::gas::R_AIR,
+            channel_length: 220.87e-3,
             inlet_half_height: 2.475e-3,
             throat_half_height: 0.205e-3,
             nozzle_length: 4.83e-3,
@@ -101,20 +180,83 @@ impl<V: ViscosityLaw> NozzleJet<V> {
         }
     }
 
-    /// Half-height of the nozzle or jet at `x` (m).
-    pub fn half_height(&self, x: f64) -> f64 {
-        if x <= 0.0 {
-            let s = (x + self.nozzle_length) / self.nozzle_length;
-            self.inlet_half_height + (self.throat_half_height - self.inlet_half_height) * s
-        } else {
-            self.throat_half_height + x * self.spread_angle_deg.to_radians().tan()
+    fn geometry(&self) -> SlitGeometry {
+        SlitGeometry {
+            channel_length: self.channel_length,
+            nozzle_length: self.nozzle_length,
+            inlet_half_height: self.inlet_half_height,
+            throat_half_height: self.throat_half_height,
+            tan_spread: self.spread_angle_deg.to_radians().tan(),
         }
+    }
+
+    /// Checks every parameter: pressures, temperature, gas constant and
+    /// lengths positive and finite, $\gamma > 1$, a converging nozzle
+    /// ($h_t \le h_\mathrm{in}$), a non-negative channel length, a spread
+    /// angle in $[0°, 90°)$ and a back pressure below the total pressure.
+    pub fn validate(&self) -> Result<(), TrackerError> {
+        use TrackerError::InvalidParameter as Bad;
+        let pos = |v: f64| v > 0.0 && v.is_finite();
+        let checks: [(bool, &'static str, String); 10] = [
+            (pos(self.p0), "p0", format!("{} Pa must be positive and finite", self.p0)),
+            (pos(self.t0), "t0", format!("{} K must be positive and finite", self.t0)),
+            (
+                pos(self.back_pressure) && self.back_pressure < self.p0,
+                "back_pressure",
+                format!("{} Pa must be positive and below p0 = {} Pa", self.back_pressure, self.p0),
+            ),
+            (self.gamma > 1.0 && self.gamma.is_finite(), "gamma", format!("{} must exceed 1", self.gamma)),
+            (pos(self.r_gas), "r_gas", format!("{} J/(kg K) must be positive and finite", self.r_gas)),
+            (
+                self.channel_length >= 0.0 && self.channel_length.is_finite(),
+                "channel_length",
+                format!("{} m must be non-negative and finite", self.channel_length),
+            ),
+            (pos(self.nozzle_length), "nozzle_length", format!("{} m must be positive", self.nozzle_length)),
+            (
+                pos(self.throat_half_height),
+                "throat_half_height",
+                format!("{} m must be positive", self.throat_half_height),
+            ),
+            (
+                pos(self.inlet_half_height) && self.inlet_half_height >= self.throat_half_height,
+                "inlet_half_height",
+                format!(
+                    "{} m must be at least the throat half-height {} m",
+                    self.inlet_half_height, self.throat_half_height
+                ),
+            ),
+            (
+                (0.0..90.0).contains(&self.spread_angle_deg),
+                "spread_angle_deg",
+                format!("{} must lie in [0, 90) degrees", self.spread_angle_deg),
+            ),
+        ];
+        for (ok, field, reason) in checks {
+            if !ok {
+                return Err(Bad { field, reason });
+            }
+        }
+        Ok(())
+    }
+
+    /// Half-height of the channel, nozzle or jet at `x` (m).
+    pub fn half_height(&self, x: f64) -> f64 {
+        self.geometry().half_height(x)
+    }
+
+    /// The channel and nozzle walls (tags [`CHANNEL_WALL_TAG`] and
+    /// [`NOZZLE_WALL_TAG`]), fluid side inwards, to pass to the tracker with
+    /// the other surfaces of a scene.
+    pub fn walls(&self) -> Vec<Wall> {
+        self.geometry().walls()
     }
 
     /// Centre-line Mach number at `x`.
     pub fn mach(&self, x: f64) -> f64 {
         let ratio = self.half_height(x) / self.throat_half_height;
         if x <= 0.0 {
+            // The channel (x < -L) has the inlet's area ratio.
             return mach_from_area_ratio(ratio, self.gamma, false);
         }
         let m = mach_from_area_ratio(ratio, self.gamma, true);
@@ -145,10 +287,16 @@ impl<V: ViscosityLaw> NozzleJet<V> {
 
 impl<V: ViscosityLaw> FlowField<2> for NozzleJet<V> {
     fn state(&self, x: &[f64; 2], _t: f64) -> Option<GasState<2>> {
-        if x[0] < -self.nozzle_length || x[1].abs() > self.half_height(x[0]) {
+        let geo = self.geometry();
+        if !geo.contains(x) {
             return None;
         }
-        Some(self.at_mach(self.mach(x[0])))
+        let mut g = self.at_mach(self.mach(x[0]));
+        g.velocity[1] = geo.transverse(x, g.velocity[0]);
+        Some(g)
+    }
+    fn contains(&self, x: &[f64; 2], _t: f64) -> bool {
+        self.geometry().contains(x)
     }
     fn gamma(&self) -> f64 {
         self.gamma
@@ -171,37 +319,39 @@ impl<V: ViscosityLaw> NozzleJet<V> {
     /// analytic in $\xi$ (near the sonic throat $M - 1 \propto \sqrt{|x|}$), so
     /// the table converges at fourth order and costs one square root and a
     /// few multiplications per evaluation instead of a Newton inversion of the
-    /// area–Mach relation.
-    pub fn tabulate(&self, nodes: usize) -> TabulatedNozzleJet {
-        let n = nodes.max(4);
+    /// area–Mach relation. An error for an invalid field ([`NozzleJet::validate`])
+    /// or fewer than 4 nodes.
+    pub fn tabulate(&self, nodes: usize) -> Result<TabulatedNozzleJet, TrackerError> {
+        self.validate()?;
+        if nodes < 4 {
+            return Err(TrackerError::InvalidParameter {
+                field: "nodes",
+                reason: format!("{nodes} must be at least 4"),
+            });
+        }
+        let n = nodes;
         let x_e = self.expansion_length();
         let row = |x: f64| {
             let g = self.at_mach(self.mach(x));
             [g.density, g.velocity[0], g.pressure, g.temperature, g.viscosity]
         };
         let node = |j: usize| (j as f64 / (n - 1) as f64).powi(2);
-        TabulatedNozzleJet {
-            nozzle_length: self.nozzle_length,
-            inlet_half_height: self.inlet_half_height,
-            throat_half_height: self.throat_half_height,
-            tan_spread: self.spread_angle_deg.to_radians().tan(),
+        Ok(TabulatedNozzleJet {
+            geometry: self.geometry(),
             expansion_length: x_e,
             gamma: self.gamma,
             r_gas: self.r_gas,
             nozzle: (0..n).map(|j| row(-self.nozzle_length * node(j))).collect(),
             jet: (0..n).map(|j| row(x_e * node(j))).collect(),
             expanded: row(x_e * 2.0 + 1.0),
-        }
+        })
     }
 }
 
 /// A [`NozzleJet`] tabulated by [`NozzleJet::tabulate`].
 #[derive(Clone, Debug)]
 pub struct TabulatedNozzleJet {
-    nozzle_length: f64,
-    inlet_half_height: f64,
-    throat_half_height: f64,
-    tan_spread: f64,
+    geometry: SlitGeometry,
     expansion_length: f64,
     gamma: f64,
     r_gas: f64,
@@ -228,30 +378,35 @@ fn cubic(table: &[[f64; 5]], xi: f64) -> [f64; 5] {
 }
 
 impl TabulatedNozzleJet {
-    /// Half-height of the nozzle or jet at `x` (m).
+    /// Half-height of the channel, nozzle or jet at `x` (m).
     pub fn half_height(&self, x: f64) -> f64 {
-        if x <= 0.0 {
-            let s = (x + self.nozzle_length) / self.nozzle_length;
-            self.inlet_half_height + (self.throat_half_height - self.inlet_half_height) * s
-        } else {
-            self.throat_half_height + x * self.tan_spread
-        }
+        self.geometry.half_height(x)
+    }
+    /// The channel and nozzle walls, as [`NozzleJet::walls`].
+    pub fn walls(&self) -> Vec<Wall> {
+        self.geometry.walls()
     }
 }
 
 impl FlowField<2> for TabulatedNozzleJet {
     fn state(&self, x: &[f64; 2], _t: f64) -> Option<GasState<2>> {
-        if x[0] < -self.nozzle_length || x[1].abs() > self.half_height(x[0]) {
+        let geo = &self.geometry;
+        if !geo.contains(x) {
             return None;
         }
         let v = if x[0] <= 0.0 {
-            cubic(&self.nozzle, (-x[0] / self.nozzle_length).sqrt())
+            // The channel (x < -L) takes the inlet row (the argument is clamped to 1).
+            cubic(&self.nozzle, (-x[0] / geo.nozzle_length).sqrt())
         } else if x[0] < self.expansion_length {
             cubic(&self.jet, (x[0] / self.expansion_length).sqrt())
         } else {
             self.expanded
         };
-        Some(GasState { density: v[0], velocity: [v[1], 0.0], pressure: v[2], temperature: v[3], viscosity: v[4] })
+        let velocity = [v[1], geo.transverse(x, v[1])];
+        Some(GasState { density: v[0], velocity, pressure: v[2], temperature: v[3], viscosity: v[4] })
+    }
+    fn contains(&self, x: &[f64; 2], _t: f64) -> bool {
+        self.geometry.contains(x)
     }
     fn gamma(&self) -> f64 {
         self.gamma
@@ -299,7 +454,7 @@ mod tests {
     fn tabulated_nozzle_converges_at_fourth_order() {
         let nj = NozzleJet::aerosol_deposition(Keyes::AIR);
         let err = |nodes: usize| {
-            let tab = nj.tabulate(nodes);
+            let tab = nj.tabulate(nodes).unwrap();
             let mut e: f64 = 0.0;
             for i in 0..4000 {
                 let x =
@@ -316,6 +471,7 @@ mod tests {
         let (p1, p2) = ((e1 / e2).log2(), (e2 / e3).log2());
         assert!(p1 > 3.7 && p2 > 3.7, "orders {p1} {p2} (errors {e1:e} {e2:e} {e3:e})");
         assert!(err(2048) < 1e-10, "{}", err(2048));
-        assert!(nj.tabulate(64).state(&[-1e-3, 2.0e-3], 0.0).is_none());
+        assert!(nj.tabulate(64).unwrap().state(&[-1e-3, 2.0e-3], 0.0).is_none());
+        assert!(nj.tabulate(3).is_err());
     }
 }

@@ -14,13 +14,20 @@
 //! when a [`ThermalModel`] is given (a scene that needs only impact velocities
 //! does not pay for it); it drives the particle towards the static gas
 //! temperature (the recovery temperature of a fast particle is not modelled).
-//! Outside the field the particle flies ballistically.
 //!
 //! Every particle is one system of an [`AdamsBatch`], so runs are
 //! parallel and bitwise independent of the thread count. Walls are tagged
-//! [`Surface`]s (segments in 2-D, planes and polygons in 3-D); a crossing from
-//! the fluid side, located by the integrator's event search, is an impact. A
-//! domain box stops particles that leave it; $t_{\max}$ marks the rest as trapped.
+//! [`Surface`]s (segments in 2-D, planes and polygons in 3-D); a crossing of a
+//! surface from either side, located by the integrator's event search, is an
+//! impact (a wall is solid from both sides, so its orientation only fixes the
+//! sign convention of its coordinates). A domain box stops particles that
+//! leave it, and a particle that leaves the flow field (where
+//! [`FlowField::contains`] turns false, e.g. past the edge of a model jet, or
+//! off a DG mesh) stops there with [`Outcome::LeftField`]: nothing flies
+//! ballistically. $t_{\max}$ marks the rest as trapped. Crossings located
+//! within the event time tolerance of each other count as simultaneous, and
+//! the surface wins over the domain box, the box over the field edge (a
+//! nozzle wall that is also the edge of the field is a wall impact).
 
 mod injection;
 mod statistics;
@@ -137,6 +144,11 @@ mod serde_arrays {
 }
 
 /// Settings of a tracking run.
+///
+/// The [`Default`] is Loth drag (valid from continuum to free-molecular flow
+/// and up to hypersonic Mach numbers), no heating, the default
+/// [`AbmParams`] (ABM4 PECE, adaptive at tolerance 1e-8), $t_{\max}$ = 1 s,
+/// no domain box (both corners infinite) and no trajectories.
 #[derive(Clone, Copy, Debug)]
 pub struct TrackerParams<const D: usize> {
     /// Drag law.
@@ -155,8 +167,23 @@ pub struct TrackerParams<const D: usize> {
     pub trajectories: Option<TrajectorySampling>,
 }
 
+impl<const D: usize> Default for TrackerParams<D> {
+    fn default() -> Self {
+        Self {
+            drag: DragModel::Loth,
+            thermal: None,
+            integrator: AbmParams::default(),
+            t_max: 1.0,
+            domain_lower: [f64::NEG_INFINITY; D],
+            domain_upper: [f64::INFINITY; D],
+            trajectories: None,
+        }
+    }
+}
+
 /// Errors of a tracking run (invalid input names the field).
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum TrackerError {
     /// An invalid parameter.
     #[error("invalid tracker parameter `{field}`: {reason}")]
@@ -173,6 +200,26 @@ pub enum TrackerError {
         index: usize,
         /// Position (m).
         position: Vec<f64>,
+    },
+    /// A start point outside the domain box.
+    #[error("start point {index} at {position:?} m lies outside the domain box {lower:?} to {upper:?} m")]
+    OutsideDomain {
+        /// Particle index.
+        index: usize,
+        /// Position (m).
+        position: Vec<f64>,
+        /// Lower corner of the box (m).
+        lower: Vec<f64>,
+        /// Upper corner of the box (m).
+        upper: Vec<f64>,
+    },
+    /// A start state that is not finite (or a non-positive temperature with heating).
+    #[error("start state {index} is invalid: {reason}")]
+    InvalidStart {
+        /// Particle index.
+        index: usize,
+        /// What is wrong.
+        reason: String,
     },
     /// The integrator rejected its settings.
     #[error(transparent)]
@@ -220,6 +267,14 @@ pub enum Outcome {
     },
     /// Left the domain box.
     LeftDomain,
+    /// Left the flow field ([`FlowField::contains`] turned false), at the
+    /// recorded position; the tracker has no gas state to go on with.
+    LeftField {
+        /// Time (s).
+        time: f64,
+        /// Position (m).
+        point: Vec<f64>,
+    },
     /// Still flying at the time limit.
     Trapped,
     /// The integration failed (message with time and cause).
@@ -288,9 +343,9 @@ impl<const D: usize, F: FlowField<D>, S: Surface<D>> BatchSystem for System<'_, 
         }
     }
     fn n_events(&self) -> usize {
-        self.surfaces.len() + 2 * D
+        self.surfaces.len() + 2 * D + 1
     }
-    fn events(&self, _i: usize, _t: f64, y: &[f64], g: &mut [f64]) {
+    fn events(&self, _i: usize, t: f64, y: &[f64], g: &mut [f64]) {
         let n = self.surfaces.len();
         for (k, w) in self.surfaces.iter().enumerate() {
             g[k] = w.signed_distance(y);
@@ -300,9 +355,13 @@ impl<const D: usize, F: FlowField<D>, S: Surface<D>> BatchSystem for System<'_, 
             g[n + 2 * j] = y[j] - lo[j];
             g[n + 2 * j + 1] = hi[j] - y[j];
         }
+        // The field edge: an indicator, located by the event search's bracketing.
+        let x: [f64; D] = std::array::from_fn(|k| y[k]);
+        g[n + 2 * D] = if self.field.contains(&x, t) { 1.0 } else { -1.0 };
     }
-    fn event_direction(&self, _k: usize) -> i8 {
-        -1
+    fn event_direction(&self, k: usize) -> i8 {
+        // Surfaces count from either side; the box and the field edge only on leaving.
+        if k < self.surfaces.len() { 0 } else { -1 }
     }
     fn accept_event(&self, _i: usize, k: usize, _t: f64, y: &[f64]) -> bool {
         self.surfaces.get(k).is_none_or(|w| w.covers(y))
@@ -315,6 +374,11 @@ fn check(ok: bool, field: &'static str, reason: impl FnOnce() -> String) -> Resu
 
 fn validate<const D: usize>(particle: &ParticleProps, p: &TrackerParams<D>) -> Result<(), TrackerError> {
     let pos = |v: f64| v > 0.0 && v.is_finite();
+    for j in 0..D {
+        check(!p.domain_lower[j].is_nan() && !p.domain_upper[j].is_nan(), "domain_lower", || {
+            format!("{:?} to {:?} must not be NaN", p.domain_lower, p.domain_upper)
+        })?;
+    }
     check(pos(particle.diameter), "particle.diameter", || format!("{} m must be positive", particle.diameter))?;
     check(pos(particle.density), "particle.density", || format!("{} kg/m^3 must be positive", particle.density))?;
     check(pos(p.t_max), "t_max", || format!("{} s must be positive", p.t_max))?;
@@ -332,6 +396,48 @@ fn validate<const D: usize>(particle: &ParticleProps, p: &TrackerParams<D>) -> R
     if let Some(s) = &p.trajectories {
         check(s.every >= 1, "trajectories.every", || "must be at least 1".into())?;
         check(pos(s.interval), "trajectories.interval", || format!("{} s must be positive", s.interval))?;
+    }
+    Ok(())
+}
+
+fn validate_surfaces<const D: usize, S: Surface<D>>(surfaces: &[S]) -> Result<(), TrackerError> {
+    for (k, w) in surfaces.iter().enumerate() {
+        let n = w.normal();
+        let norm = n.iter().map(|c| c * c).sum::<f64>().sqrt();
+        let finite = w.origin().iter().chain(n.iter()).all(|c| c.is_finite());
+        check(finite && (norm - 1.0).abs() < 1e-9, "surfaces", || {
+            format!("surface {k} (`{}`) is degenerate: zero length or area, or not finite", w.tag())
+        })?;
+    }
+    Ok(())
+}
+
+fn validate_starts<const D: usize, F: FlowField<D>>(
+    field: &F,
+    starts: &[ParticleStart<D>],
+    p: &TrackerParams<D>,
+) -> Result<(), TrackerError> {
+    for (index, s) in starts.iter().enumerate() {
+        if !s.position.iter().chain(s.velocity.iter()).all(|c| c.is_finite()) {
+            return Err(TrackerError::InvalidStart { index, reason: format!("{s:?} is not finite") });
+        }
+        if p.thermal.is_some() && !(s.temperature > 0.0 && s.temperature.is_finite()) {
+            return Err(TrackerError::InvalidStart {
+                index,
+                reason: format!("temperature {} K must be positive with a thermal model", s.temperature),
+            });
+        }
+        if (0..D).any(|j| !(s.position[j] >= p.domain_lower[j] && s.position[j] <= p.domain_upper[j])) {
+            return Err(TrackerError::OutsideDomain {
+                index,
+                position: s.position.to_vec(),
+                lower: p.domain_lower.to_vec(),
+                upper: p.domain_upper.to_vec(),
+            });
+        }
+        if !field.contains(&s.position, 0.0) {
+            return Err(TrackerError::OutsideField { index, position: s.position.to_vec() });
+        }
     }
     Ok(())
 }
@@ -358,6 +464,8 @@ pub fn track<const D: usize, F: FlowField<D>, S: Surface<D>>(
     params: TrackerParams<D>,
 ) -> Result<TrackResult, TrackerError> {
     validate(&particle, &params)?;
+    validate_surfaces(surfaces)?;
+    validate_starts(field, starts, &params)?;
     let thermal = params.thermal.is_some();
     let sys = System { field, surfaces, particle, p: params };
     let n = sys.dim();
@@ -372,6 +480,9 @@ pub fn track<const D: usize, F: FlowField<D>, S: Surface<D>>(
             BatchOutcome::Event { index, t } if *index < surfaces.len() => {
                 impacts.push(impact(&surfaces[*index], i, *index, *t, y, particle.diameter, thermal));
                 Outcome::Hit { wall: *index }
+            }
+            BatchOutcome::Event { index, t } if *index == surfaces.len() + 2 * D => {
+                Outcome::LeftField { time: *t, point: y[..D].to_vec() }
             }
             BatchOutcome::Event { .. } => Outcome::LeftDomain,
             BatchOutcome::Reached => Outcome::Trapped,
@@ -398,7 +509,8 @@ fn impact<const D: usize, S: Surface<D>>(
     let (nrm, [e1, e2]) = (w.normal(), w.axes());
     let v = &y[D..2 * D];
     let comp = |a: &[f64; D]| a.iter().zip(v).map(|(a, b)| a * b).sum::<f64>();
-    let (vn, vt, vt2) = (-comp(&nrm), comp(&e1), comp(&e2));
+    // From either side: the normal velocity is the speed towards the surface.
+    let (vn, vt, vt2) = (comp(&nrm).abs(), comp(&e1), comp(&e2));
     let [position, position2] = w.coordinates(y);
     ImpactRecord {
         particle,

@@ -85,20 +85,30 @@ pub struct OutcomeFractions {
     pub hit: Vec<f64>,
     /// Fraction leaving the domain box.
     pub left_domain: f64,
+    /// Fraction leaving the flow field.
+    pub left_field: f64,
     /// Fraction still flying at the time limit.
     pub trapped: f64,
     /// Fraction whose integration failed.
     pub failed: f64,
 }
 
-/// Fractions of outcomes over `n_surfaces` surfaces.
+/// Fractions of outcomes over `n_surfaces` surfaces (the `hit` list grows if
+/// an outcome names a surface beyond `n_surfaces`). The fractions sum to 1.
 pub fn outcome_fractions(outcomes: &[Outcome], n_surfaces: usize) -> OutcomeFractions {
     let n = outcomes.len().max(1) as f64;
-    let mut f = OutcomeFractions { hit: vec![0.0; n_surfaces], left_domain: 0.0, trapped: 0.0, failed: 0.0 };
+    let mut f =
+        OutcomeFractions { hit: vec![0.0; n_surfaces], left_domain: 0.0, left_field: 0.0, trapped: 0.0, failed: 0.0 };
     for o in outcomes {
         match o {
-            Outcome::Hit { wall } => f.hit[*wall] += 1.0 / n,
+            Outcome::Hit { wall } => {
+                if *wall >= f.hit.len() {
+                    f.hit.resize(wall + 1, 0.0);
+                }
+                f.hit[*wall] += 1.0 / n
+            }
             Outcome::LeftDomain => f.left_domain += 1.0 / n,
+            Outcome::LeftField { .. } => f.left_field += 1.0 / n,
             Outcome::Trapped => f.trapped += 1.0 / n,
             Outcome::Failed(_) => f.failed += 1.0 / n,
         }
