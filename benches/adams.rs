@@ -20,11 +20,12 @@ impl BatchSystem for Drag {
     fn dim(&self) -> usize {
         2
     }
-    fn rhs(&self, i: usize, _t: f64, y: &[f64], dy: &mut [f64]) {
+    fn rhs(&self, i: usize, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
         let tau = 2e-6 * (1.0 + (i % 7) as f64 * 0.1);
         let u = 300.0 * (1.0 + 0.5 * (6283.185307179586 * y[0]).sin());
         dy[0] = y[1];
         dy[1] = (u - y[1]) / tau;
+        Ok(())
     }
 }
 
@@ -39,8 +40,14 @@ fn benches(c: &mut Criterion) {
         b.iter(|| {
             let mut y = [0.0, 0.0];
             let mut abm = AdamsBashforthMoulton::new(2, fixed(h)).expect("params");
-            abm.integrate(&mut FnSystem(|t, y: &[f64], dy: &mut [f64]| Drag.rhs(0, t, y, dy)), 0.0, &mut y, 2e-5, None)
-                .expect("integration");
+            abm.integrate(
+                &mut FnSystem(|t, y: &[f64], dy: &mut [f64]| Drag.rhs(0, t, y, dy).expect("finite")),
+                0.0,
+                &mut y,
+                2e-5,
+                None,
+            )
+            .expect("integration");
             black_box(y)
         })
     });

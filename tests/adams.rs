@@ -218,10 +218,11 @@ impl BatchSystem for Oscillators {
     fn dim(&self) -> usize {
         2
     }
-    fn rhs(&self, i: usize, _t: f64, y: &[f64], dy: &mut [f64]) {
+    fn rhs(&self, i: usize, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
         let w = 1.0 + i as f64 * 1e-3;
         dy[0] = y[1];
         dy[1] = -w * w * y[0] - 0.1 * y[1] * y[1] * y[1];
+        Ok(())
     }
     fn n_events(&self) -> usize {
         1
@@ -264,7 +265,7 @@ fn batches_are_bitwise_independent_of_the_thread_count() {
     }
     single
         .integrate(
-            &mut FnSystem(|t, y: &[f64], dy: &mut [f64]| Oscillators.rhs(7, t, y, dy)),
+            &mut FnSystem(|t, y: &[f64], dy: &mut [f64]| Oscillators.rhs(7, t, y, dy).unwrap()),
             0.0,
             &mut y,
             20.0,

@@ -11,7 +11,7 @@ use proptest::prelude::*;
 
 /// A drag input at (Re, M), gamma = 1.4, Kn from the Re-M identity.
 fn at(re: f64, m: f64) -> DragInput<f64> {
-    DragInput::from_re_mach(re, m, 1.4)
+    DragInput::from_re_mach(re, m, 1.4).unwrap()
 }
 
 #[test]
@@ -27,13 +27,13 @@ fn henderson_matches_the_reference_anchors() {
         (100.0, 2.0, 1.4503),
         (1000.0, 0.3, 0.500),
     ] {
-        let got = Henderson.cd(&at(re, m));
+        let got = Henderson.cd(&at(re, m)).unwrap();
         assert!((got / cd - 1.0).abs() < 2e-3, "Henderson ({re}, {m}): {got} vs {cd}");
     }
     // Branch values at Re = 1, 10, 100: CD_sub(M = 1), CD_sup(M = 1.75).
     for (re, sub, sup) in [(1.0, 6.6715, 2.7366), (10.0, 3.6295, 2.0730), (100.0, 1.3288, 1.4903)] {
-        assert!((Henderson.cd(&at(re, 1.0)) / sub - 1.0).abs() < 1e-3, "sub {re}");
-        assert!((Henderson.cd(&at(re, 1.75)) / sup - 1.0).abs() < 1e-3, "sup {re}");
+        assert!((Henderson.cd(&at(re, 1.0)).unwrap() / sub - 1.0).abs() < 1e-3, "sub {re}");
+        assert!((Henderson.cd(&at(re, 1.75)).unwrap() / sup - 1.0).abs() < 1e-3, "sup {re}");
     }
 }
 
@@ -49,7 +49,7 @@ fn loth_matches_the_reference_anchors() {
         (100.0, 2.0, 1.3983),
         (1000.0, 0.3, 0.4664),
     ] {
-        let got = Loth.cd(&at(re, m));
+        let got = Loth.cd(&at(re, m)).unwrap();
         assert!((got / cd - 1.0).abs() < 2e-3, "Loth ({re}, {m}): {got} vs {cd}");
     }
 }
@@ -57,7 +57,7 @@ fn loth_matches_the_reference_anchors() {
 #[test]
 fn cunningham_table_at_the_chamber_pressure() {
     // physics-models.md §2.1 [C]: 1.33 mbar, 300 K, Keyes viscosity.
-    let lam: f64 = mean_free_path(Keyes::AIR.viscosity(300.0f64), 133.3, R_AIR, 300.0);
+    let lam: f64 = mean_free_path(Keyes::AIR.viscosity(300.0f64).unwrap(), 133.3, R_AIR, 300.0).unwrap();
     for (d_um, kn, davies, allen) in
         [(0.1, 511.0, 1694.0, 1738.0), (0.5, 102.0, 339.0, 348.0), (1.0, 51.0, 170.0, 174.0), (2.0, 26.0, 85.0, 87.0)]
     {
@@ -78,7 +78,11 @@ fn cunningham_table_at_the_chamber_pressure() {
 fn limits_reduce_to_stokes_and_epstein() {
     // Re -> 0 in the continuum: Schiller-Naumann, Loth and Henderson tend to Stokes (f -> 1).
     let cont: DragInput<f64> = DragInput { re: 1e-6, mach: 1e-9, kn: 1e-8, gamma: 1.4, wall_temperature_ratio: 1.0 };
-    for f in [SchillerNaumann.stokes_factor(&cont), Loth.stokes_factor(&cont), Henderson.stokes_factor(&cont)] {
+    for f in [
+        SchillerNaumann.stokes_factor(&cont).unwrap(),
+        Loth.stokes_factor(&cont).unwrap(),
+        Henderson.stokes_factor(&cont).unwrap(),
+    ] {
         assert!((f - 1.0).abs() < 1e-3, "{f}");
     }
     // Kn -> infinity at low Mach: Cunningham (Davies) and Loth approach Epstein with diffuse
@@ -91,26 +95,26 @@ fn limits_reduce_to_stokes_and_epstein() {
             gamma: 1.4,
             wall_temperature_ratio: 1.0,
         };
-        let ep = Epstein::DIFFUSE.stokes_factor(&s);
-        let cu = StokesCunningham(CunninghamConstants::DAVIES).stokes_factor(&s);
-        let lo = Loth.stokes_factor(&s);
+        let ep = Epstein::DIFFUSE.stokes_factor(&s).unwrap();
+        let cu = StokesCunningham(CunninghamConstants::DAVIES).stokes_factor(&s).unwrap();
+        let lo = Loth.stokes_factor(&s).unwrap();
         assert!(
             (cu / ep - 1.0).abs() < 0.04 && (lo / ep - 1.0).abs() < 0.04,
             "Kn {kn}: Epstein {ep}, Cunningham {cu}, Loth {lo}"
         );
     }
-    assert_eq!(Stokes.stokes_factor(&cont), 1.0);
+    assert_eq!(Stokes.stokes_factor(&cont).unwrap(), 1.0);
 }
 
 #[test]
 fn heat_transfer_limits() {
     let s = at(100.0, 0.01);
-    assert!((RanzMarshall.nusselt(&s, 0.72) - (2.0 + 0.6 * 10.0 * 0.72f64.powf(1.0 / 3.0))).abs() < 1e-12);
+    assert!((RanzMarshall.nusselt(&s, 0.72).unwrap() - (2.0 + 0.6 * 10.0 * 0.72f64.powf(1.0 / 3.0))).abs() < 1e-12);
     // Carlson-Hoglund tends to its continuum value as M/Re -> 0, and drops with rarefaction.
     let cont: DragInput<f64> = DragInput { re: 100.0, mach: 1e-8, kn: 1e-10, gamma: 1.4, wall_temperature_ratio: 1.0 };
     let nu0 = 2.0 + 0.459 * 100f64.powf(0.55) * 0.72f64.powf(0.33);
-    assert!((CarlsonHoglund.nusselt(&cont, 0.72) - nu0).abs() < 1e-6);
-    assert!(CarlsonHoglund.nusselt(&at(0.1, 0.5), 0.72) < 0.1 * nu0);
+    assert!((CarlsonHoglund.nusselt(&cont, 0.72).unwrap() - nu0).abs() < 1e-6);
+    assert!(CarlsonHoglund.nusselt(&at(0.1, 0.5), 0.72).unwrap() < 0.1 * nu0);
 }
 
 proptest! {
@@ -121,16 +125,16 @@ proptest! {
         let m = [0.0, 0.3, 1.0, 1.75, 10.0, 2.5][m_idx];
         let s = DragInput { re: 10f64.powf(log_re), mach: m, kn: 10f64.powf(log_kn), gamma: 1.4, wall_temperature_ratio: 1.0 };
         for (name, f) in [
-            ("Stokes", Stokes.stokes_factor(&s)),
-            ("Schiller-Naumann", SchillerNaumann.stokes_factor(&s)),
-            ("Cunningham", StokesCunningham(CunninghamConstants::DAVIES).stokes_factor(&s)),
-            ("Epstein", Epstein::DIFFUSE.stokes_factor(&s)),
-            ("Henderson", Henderson.stokes_factor(&s)),
-            ("Loth", Loth.stokes_factor(&s)),
+            ("Stokes", Stokes.stokes_factor(&s).unwrap()),
+            ("Schiller-Naumann", SchillerNaumann.stokes_factor(&s).unwrap()),
+            ("Cunningham", StokesCunningham(CunninghamConstants::DAVIES).stokes_factor(&s).unwrap()),
+            ("Epstein", Epstein::DIFFUSE.stokes_factor(&s).unwrap()),
+            ("Henderson", Henderson.stokes_factor(&s).unwrap()),
+            ("Loth", Loth.stokes_factor(&s).unwrap()),
         ] {
             prop_assert!(f.is_finite() && f >= 0.0, "{} at {:?}: {}", name, s, f);
         }
-        for nu in [RanzMarshall.nusselt(&s, 0.72), CarlsonHoglund.nusselt(&s, 0.72)] {
+        for nu in [RanzMarshall.nusselt(&s, 0.72).unwrap(), CarlsonHoglund.nusselt(&s, 0.72).unwrap()] {
             prop_assert!(nu.is_finite() && nu > 0.0);
         }
     }
@@ -141,10 +145,10 @@ proptest! {
 fn zero_relative_velocity_is_finite() {
     let s: DragInput<f64> = DragInput { re: 0.0, mach: 0.0, kn: 50.0, gamma: 1.4, wall_temperature_ratio: 1.0 };
     for f in [
-        Henderson.stokes_factor(&s),
-        Loth.stokes_factor(&s),
-        SchillerNaumann.stokes_factor(&s),
-        Epstein::DIFFUSE.stokes_factor(&s),
+        Henderson.stokes_factor(&s).unwrap(),
+        Loth.stokes_factor(&s).unwrap(),
+        SchillerNaumann.stokes_factor(&s).unwrap(),
+        Epstein::DIFFUSE.stokes_factor(&s).unwrap(),
     ] {
         assert!(f.is_finite() && f > 0.0, "{f}");
     }

@@ -114,7 +114,7 @@ fn particle_temperature_relaxes_exponentially_at_nusselt_two() {
     let th = ThermalModel { law: HeatModel::RanzMarshall, prandtl: 0.71, specific_heat: 775.0 };
     let k = MU * 1.4 * 287.05 / (0.4 * 0.71);
     // Re = M = 0; the Knudsen number enters Carlson-Hoglund's rarefaction term.
-    let kn = mean_free_path(MU, 101_325.0, 287.05, 300.0) / p.diameter;
+    let kn = mean_free_path(MU, 101_325.0, 287.05, 300.0).unwrap() / p.diameter;
     let still = DragInput { re: 0.0, mach: 0.0, kn, gamma: 1.4, wall_temperature_ratio: 1.0 };
     let walls = vec![Wall { a: [x_wall, -1.0], b: [x_wall, 1.0], tag: "target".into() }];
     let start = ParticleStart { position: [0.0, 0.0], velocity: [u, 0.0], temperature: 900.0 };
@@ -124,7 +124,7 @@ fn particle_temperature_relaxes_exponentially_at_nusselt_two() {
         let r = track(&field, &walls, p, &[start], prm).unwrap();
         let hit = &r.impacts[0];
         assert!((hit.time - x_wall / u).abs() < 1e-12);
-        let nu = law.nusselt(&still, 0.71);
+        let nu = law.nusselt(&still, 0.71).unwrap();
         if law == HeatModel::RanzMarshall {
             assert_eq!(nu, 2.0);
         }

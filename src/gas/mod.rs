@@ -22,30 +22,66 @@ use crate::real::Real;
 /// J/(mol K), CODATA 2018, over $M = 28.9647$ g/mol, U.S. Standard Atmosphere 1976).
 pub const R_AIR: f64 = 287.05;
 
+fn positive<T: Real>(quantity: &'static str, v: T) -> Result<(), GasError> {
+    if v.value() > 0.0 && v.is_finite() {
+        Ok(())
+    } else {
+        Err(GasError::InvalidState { quantity, value: v.value(), reason: "must be positive and finite" })
+    }
+}
+
+fn non_negative<T: Real>(quantity: &'static str, v: T) -> Result<(), GasError> {
+    if v.value() >= 0.0 && v.is_finite() {
+        Ok(())
+    } else {
+        Err(GasError::InvalidState { quantity, value: v.value(), reason: "must be non-negative and finite" })
+    }
+}
+
 /// Mean free path $\lambda = (\mu / p)\sqrt{\pi R T / 2}$ (m), the
-/// Chapman–Enskog hard-sphere relation (e.g. Bird, *Molecular Gas Dynamics*, 1994, eq. 4.52).
-pub fn mean_free_path<T: Real>(mu: T, p: T, r_gas: f64, t: T) -> T {
-    mu / p * (T::c(0.5 * std::f64::consts::PI * r_gas) * t).sqrt()
+/// Chapman–Enskog hard-sphere relation (e.g. Bird, *Molecular Gas Dynamics*, 1994, eq. 4.52);
+/// $\mu$, $p$, $R$ and $T$ positive and finite.
+pub fn mean_free_path<T: Real>(mu: T, p: T, r_gas: f64, t: T) -> Result<T, GasError> {
+    positive("viscosity (Pa s)", mu)?;
+    positive("pressure (Pa)", p)?;
+    positive("gas constant (J/(kg K))", r_gas)?;
+    positive("temperature (K)", t)?;
+    Ok(mu / p * (T::c(0.5 * std::f64::consts::PI * r_gas) * t).sqrt())
 }
 
-/// Particle Knudsen number $\lambda / d$.
-pub fn knudsen<T: Real>(lambda: T, d: T) -> T {
-    lambda / d
+/// Particle Knudsen number $\lambda / d$ ($\lambda \ge 0$, $d > 0$).
+pub fn knudsen<T: Real>(lambda: T, d: T) -> Result<T, GasError> {
+    non_negative("mean free path (m)", lambda)?;
+    positive("diameter (m)", d)?;
+    Ok(lambda / d)
 }
 
-/// Particle Reynolds number $\rho |\Delta u| d / \mu$.
-pub fn reynolds<T: Real>(rho: T, du: T, d: T, mu: T) -> T {
-    rho * du.abs() * d / mu
+/// Particle Reynolds number $\rho |\Delta u| d / \mu$ ($\rho \ge 0$, $d, \mu > 0$, $\Delta u$ finite).
+pub fn reynolds<T: Real>(rho: T, du: T, d: T, mu: T) -> Result<T, GasError> {
+    non_negative("density (kg/m^3)", rho)?;
+    non_negative("relative speed (m/s)", du.abs())?;
+    positive("diameter (m)", d)?;
+    positive("viscosity (Pa s)", mu)?;
+    Ok(rho * du.abs() * d / mu)
 }
 
-/// Particle Mach number $|\Delta u| / \sqrt{\gamma R T}$.
-pub fn mach<T: Real>(du: T, gamma: f64, r_gas: f64, t: T) -> T {
-    du.abs() / (T::c(gamma * r_gas) * t).sqrt()
+/// Particle Mach number $|\Delta u| / \sqrt{\gamma R T}$ ($\gamma > 1$, $R, T > 0$).
+pub fn mach<T: Real>(du: T, gamma: f64, r_gas: f64, t: T) -> Result<T, GasError> {
+    if !(gamma > 1.0 && gamma.is_finite()) {
+        return Err(GasError::InvalidParameter { field: "gamma", value: gamma, reason: "must exceed 1" });
+    }
+    non_negative("relative speed (m/s)", du.abs())?;
+    positive("gas constant (J/(kg K))", r_gas)?;
+    positive("temperature (K)", t)?;
+    Ok(du.abs() / (T::c(gamma * r_gas) * t).sqrt())
 }
 
-/// Thermal conductivity $k = \mu c_p / Pr$ (W/(m K)).
-pub fn conductivity<T: Real>(mu: T, cp: f64, prandtl: f64) -> T {
-    mu * T::c(cp / prandtl)
+/// Thermal conductivity $k = \mu c_p / Pr$ (W/(m K); $\mu$, $c_p$, $Pr$ positive).
+pub fn conductivity<T: Real>(mu: T, cp: f64, prandtl: f64) -> Result<T, GasError> {
+    positive("viscosity (Pa s)", mu)?;
+    positive("specific heat cp (J/(kg K))", cp)?;
+    positive("Prandtl number", prandtl)?;
+    Ok(mu * T::c(cp / prandtl))
 }
 
 #[cfg(test)]
@@ -56,16 +92,17 @@ mod tests {
     fn mean_free_path_at_the_chamber_pressure() {
         // physics-models.md §2.1 [C]: 1.33 mbar, 300 K: 51.1 um with Keyes, 50.9 um with Sutherland;
         // 101.325 kPa, 296 K: 0.066 um.
-        let k = Keyes::AIR.viscosity(300.0f64);
-        let s = Sutherland::AIR.viscosity(300.0f64);
-        assert!((mean_free_path(k, 133.3, R_AIR, 300.0) * 1e6 - 51.1).abs() < 0.1);
-        assert!((mean_free_path(s, 133.3, R_AIR, 300.0) * 1e6 - 50.9).abs() < 0.1);
-        let lam = mean_free_path(Sutherland::AIR.viscosity(296.0f64), 101325.0, R_AIR, 296.0);
+        let k = Keyes::AIR.viscosity(300.0f64).unwrap();
+        let s = Sutherland::AIR.viscosity(300.0f64).unwrap();
+        assert!((mean_free_path(k, 133.3, R_AIR, 300.0).unwrap() * 1e6 - 51.1).abs() < 0.1);
+        assert!((mean_free_path(s, 133.3, R_AIR, 300.0).unwrap() * 1e6 - 50.9).abs() < 0.1);
+        let lam = mean_free_path(Sutherland::AIR.viscosity(296.0f64).unwrap(), 101325.0, R_AIR, 296.0).unwrap();
         assert!((lam * 1e6 - 0.066).abs() < 0.001, "{lam:e}");
         // Kn = sqrt(pi gamma / 2) M / Re (Harrison 2021).
         let (rho, du, d, t) = (133.3 / (R_AIR * 300.0), 50.0, 1e-6, 300.0);
-        let kn = knudsen(mean_free_path(k, 133.3, R_AIR, t), d);
-        let via = (std::f64::consts::PI * 1.4 / 2.0).sqrt() * mach(du, 1.4, R_AIR, t) / reynolds(rho, du, d, k);
+        let kn = knudsen(mean_free_path(k, 133.3, R_AIR, t).unwrap(), d).unwrap();
+        let via = (std::f64::consts::PI * 1.4 / 2.0).sqrt() * mach(du, 1.4, R_AIR, t).unwrap()
+            / reynolds(rho, du, d, k).unwrap();
         assert!((kn / via - 1.0).abs() < 1e-12);
     }
 }

@@ -1,25 +1,54 @@
 //! Viscosity laws $\mu(T)$ (Pa s, $T$ in K).
 
+use super::GasError;
 use crate::real::Real;
 use num_dual::Dual64;
 
 /// A viscosity law.
 pub trait ViscosityLaw: Send + Sync {
-    /// $\mu(T)$ (Pa s).
-    fn viscosity<T: Real>(&self, t: T) -> T;
+    /// Checks the law's constants: an error naming the first one out of range.
+    fn validate(&self) -> Result<(), GasError>;
+    /// $\mu(T)$ (Pa s) at $T > 0$ (finite); an error for another temperature
+    /// or invalid constants.
+    fn viscosity<T: Real>(&self, t: T) -> Result<T, GasError>;
     /// $d\mu/dT$ (Pa s / K), by forward-mode differentiation of [`ViscosityLaw::viscosity`].
-    fn derivative(&self, t: f64) -> f64 {
-        self.viscosity(Dual64::new(t, 1.0)).eps
+    fn derivative(&self, t: f64) -> Result<f64, GasError> {
+        Ok(self.viscosity(Dual64::new(t, 1.0))?.eps)
     }
 }
 
-/// Constant viscosity.
+fn positive(field: &'static str, value: f64) -> Result<(), GasError> {
+    if value > 0.0 && value.is_finite() {
+        Ok(())
+    } else {
+        Err(GasError::InvalidParameter { field, value, reason: "must be positive and finite" })
+    }
+}
+
+fn check_temperature<T: Real>(t: T) -> Result<(), GasError> {
+    if t.value() > 0.0 && t.is_finite() {
+        Ok(())
+    } else {
+        Err(GasError::InvalidState {
+            quantity: "temperature (K)",
+            value: t.value(),
+            reason: "a viscosity law needs a positive, finite temperature",
+        })
+    }
+}
+
+/// Constant viscosity (Pa s, positive).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ConstantViscosity(pub f64);
 
 impl ViscosityLaw for ConstantViscosity {
-    fn viscosity<T: Real>(&self, _t: T) -> T {
-        T::c(self.0)
+    fn validate(&self) -> Result<(), GasError> {
+        positive("viscosity", self.0)
+    }
+    fn viscosity<T: Real>(&self, t: T) -> Result<T, GasError> {
+        self.validate()?;
+        check_temperature(t)?;
+        Ok(T::c(self.0))
     }
 }
 
@@ -47,11 +76,21 @@ impl Sutherland {
 }
 
 impl ViscosityLaw for Sutherland {
-    fn viscosity<T: Real>(&self, t: T) -> T {
-        if self.low_temperature_correction && t.value() <= 110.4 {
-            return T::c(6.93873e-8) * t.max(T::c(40.0));
+    fn validate(&self) -> Result<(), GasError> {
+        positive("c1", self.c1)?;
+        if self.s >= 0.0 && self.s.is_finite() {
+            Ok(())
+        } else {
+            Err(GasError::InvalidParameter { field: "s", value: self.s, reason: "must be non-negative and finite" })
         }
-        T::c(self.c1) * t.powf(1.5) / (t + T::c(self.s))
+    }
+    fn viscosity<T: Real>(&self, t: T) -> Result<T, GasError> {
+        self.validate()?;
+        check_temperature(t)?;
+        if self.low_temperature_correction && t.value() <= 110.4 {
+            return Ok(T::c(6.93873e-8) * t.max(T::c(40.0)));
+        }
+        Ok(T::c(self.c1) * t.powf(1.5) / (t + T::c(self.s)))
     }
 }
 
@@ -76,9 +115,20 @@ impl Keyes {
 }
 
 impl ViscosityLaw for Keyes {
-    fn viscosity<T: Real>(&self, t: T) -> T {
+    fn validate(&self) -> Result<(), GasError> {
+        positive("a0", self.a0)?;
+        for (field, value) in [("a", self.a), ("a1", self.a1)] {
+            if !(value >= 0.0 && value.is_finite()) {
+                return Err(GasError::InvalidParameter { field, value, reason: "must be non-negative and finite" });
+            }
+        }
+        Ok(())
+    }
+    fn viscosity<T: Real>(&self, t: T) -> Result<T, GasError> {
+        self.validate()?;
+        check_temperature(t)?;
         let ten = (T::c(-self.a1 * std::f64::consts::LN_10) / t).exp();
-        T::c(self.a0) * t.sqrt() / (T::one() + T::c(self.a) / t * ten)
+        Ok(T::c(self.a0) * t.sqrt() / (T::one() + T::c(self.a) / t * ten))
     }
 }
 
@@ -94,8 +144,19 @@ pub struct PowerLaw {
 }
 
 impl ViscosityLaw for PowerLaw {
-    fn viscosity<T: Real>(&self, t: T) -> T {
-        T::c(self.mu_ref) * (t / T::c(self.t_ref)).powf(self.omega)
+    fn validate(&self) -> Result<(), GasError> {
+        positive("mu_ref", self.mu_ref)?;
+        positive("t_ref", self.t_ref)?;
+        if self.omega.is_finite() {
+            Ok(())
+        } else {
+            Err(GasError::InvalidParameter { field: "omega", value: self.omega, reason: "must be finite" })
+        }
+    }
+    fn viscosity<T: Real>(&self, t: T) -> Result<T, GasError> {
+        self.validate()?;
+        check_temperature(t)?;
+        Ok(T::c(self.mu_ref) * (t / T::c(self.t_ref)).powf(self.omega))
     }
 }
 
@@ -117,16 +178,16 @@ mod tests {
         ];
         let corr = Sutherland { low_temperature_correction: true, ..Sutherland::AIR };
         for (t, k, s, c) in table {
-            assert!((Keyes::AIR.viscosity(t) * 1e6 - k).abs() < 1.5e-3, "Keyes {t}");
-            assert!((Sutherland::AIR.viscosity(t) * 1e6 - s).abs() < 1.5e-3, "Sutherland {t}");
-            assert!((corr.viscosity(t) * 1e6 - c).abs() < 1.5e-3, "corrected {t}");
+            assert!((Keyes::AIR.viscosity(t).unwrap() * 1e6 - k).abs() < 1.5e-3, "Keyes {t}");
+            assert!((Sutherland::AIR.viscosity(t).unwrap() * 1e6 - s).abs() < 1.5e-3, "Sutherland {t}");
+            assert!((corr.viscosity(t).unwrap() * 1e6 - c).abs() < 1.5e-3, "corrected {t}");
         }
         // Sutherland reference value 1.716e-5 Pa s at 273.15 K.
-        assert!((Sutherland::AIR.viscosity(273.15) - 1.716e-5).abs() < 2e-9);
-        assert!((Sutherland::NITROGEN.viscosity(273.15) - 1.663e-5).abs() < 1e-9);
+        assert!((Sutherland::AIR.viscosity(273.15).unwrap() - 1.716e-5).abs() < 2e-9);
+        assert!((Sutherland::NITROGEN.viscosity(273.15).unwrap() - 1.663e-5).abs() < 1e-9);
         // Keyes/Sutherland ratio in the cold plume: Sutherland 8-33 % below Keyes for 20-60 K.
         for t in [20.0, 40.0, 60.0] {
-            let r = Sutherland::AIR.viscosity(t) / Keyes::AIR.viscosity(t);
+            let r = Sutherland::AIR.viscosity(t).unwrap() / Keyes::AIR.viscosity(t).unwrap();
             assert!(r > 0.66 && r < 0.93, "{t}: {r}");
         }
     }
@@ -135,16 +196,20 @@ mod tests {
     fn derivatives_match_finite_differences() {
         for t in [15.0, 50.0, 300.0, 1000.0] {
             for (d, f) in [
-                (Keyes::AIR.derivative(t), (Keyes::AIR.viscosity(t + 1e-4) - Keyes::AIR.viscosity(t - 1e-4)) / 2e-4),
                 (
-                    Sutherland::AIR.derivative(t),
-                    (Sutherland::AIR.viscosity(t + 1e-4) - Sutherland::AIR.viscosity(t - 1e-4)) / 2e-4,
+                    Keyes::AIR.derivative(t).unwrap(),
+                    (Keyes::AIR.viscosity(t + 1e-4).unwrap() - Keyes::AIR.viscosity(t - 1e-4).unwrap()) / 2e-4,
+                ),
+                (
+                    Sutherland::AIR.derivative(t).unwrap(),
+                    (Sutherland::AIR.viscosity(t + 1e-4).unwrap() - Sutherland::AIR.viscosity(t - 1e-4).unwrap())
+                        / 2e-4,
                 ),
             ] {
                 assert!((d - f).abs() < 1e-6 * d.abs(), "{t}: {d} vs {f}");
             }
         }
         let p = PowerLaw { mu_ref: 1.8e-5, t_ref: 300.0, omega: 0.76 };
-        assert!((p.derivative(300.0) - 0.76 * 1.8e-5 / 300.0).abs() < 1e-15);
+        assert!((p.derivative(300.0).unwrap() - 0.76 * 1.8e-5 / 300.0).abs() < 1e-15);
     }
 }

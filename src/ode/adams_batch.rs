@@ -12,8 +12,9 @@ use rayon::prelude::*;
 pub trait BatchSystem: Sync {
     /// Size of each system.
     fn dim(&self) -> usize;
-    /// $\mathbf f_i(t, \mathbf y)$ of system `i`.
-    fn rhs(&self, i: usize, t: f64, y: &[f64], dy: &mut [f64]);
+    /// $\mathbf f_i(t, \mathbf y)$ of system `i`; an error (a message, the
+    /// batch adds the time) fails that system alone.
+    fn rhs(&self, i: usize, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String>;
     /// Number of event functions per system (0 by default).
     fn n_events(&self) -> usize {
         0
@@ -53,11 +54,19 @@ struct One<'a, B> {
     i: usize,
 }
 
+/// A failed right-hand side of one system of a batch.
+#[derive(Debug, thiserror::Error)]
+#[error("system {system} at t = {time:e} s: {message}")]
+struct BatchRhsError {
+    system: usize,
+    time: f64,
+    message: String,
+}
+
 impl<B: BatchSystem> OdeSystem for One<'_, B> {
-    type Error = std::convert::Infallible;
+    type Error = BatchRhsError;
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error> {
-        self.sys.rhs(self.i, t, y, dy);
-        Ok(())
+        self.sys.rhs(self.i, t, y, dy).map_err(|message| BatchRhsError { system: self.i, time: t, message })
     }
 }
 

@@ -72,9 +72,11 @@ pub type StageHook<'a> = &'a mut dyn FnMut(f64, &mut [f64]);
 
 /// Errors of the time integrators.
 #[derive(Debug, Error)]
+#[non_exhaustive]
 pub enum OdeError {
-    /// The right-hand side failed.
-    #[error("right-hand side failed at t = {time:e} s: {source}")]
+    /// The right-hand side failed (the system's error names the time and
+    /// place: `DgError` does, and the batch integrator adds the time).
+    #[error("right-hand side failed: {source}")]
     Rhs {
         /// Time of the failing evaluation (s).
         time: f64,

@@ -9,17 +9,17 @@ use serde_json::{Value, json};
 use std::fmt::Write;
 
 fn input(re: f64, m: f64) -> DragInput<f64> {
-    DragInput::from_re_mach(re, m, 1.4)
+    DragInput::from_re_mach(re, m, 1.4).expect("Re > 0, M >= 0")
 }
 
 fn laws(s: &DragInput<f64>) -> Vec<(&'static str, f64)> {
     vec![
-        ("Stokes", Stokes.cd(s)),
-        ("Schiller-Naumann", SchillerNaumann.cd(s)),
-        ("Stokes-Cunningham (Davies)", StokesCunningham(CunninghamConstants::DAVIES).cd(s)),
-        ("Epstein (diffuse)", Epstein::DIFFUSE.cd(s)),
-        ("Henderson", Henderson.cd(s)),
-        ("Loth", Loth.cd(s)),
+        ("Stokes", Stokes.cd(s).expect("input in range")),
+        ("Schiller-Naumann", SchillerNaumann.cd(s).expect("input in range")),
+        ("Stokes-Cunningham (Davies)", StokesCunningham(CunninghamConstants::DAVIES).cd(s).expect("input in range")),
+        ("Epstein (diffuse)", Epstein::DIFFUSE.cd(s).expect("input in range")),
+        ("Henderson", Henderson.cd(s).expect("input in range")),
+        ("Loth", Loth.cd(s).expect("input in range")),
     ]
 }
 
@@ -77,7 +77,8 @@ pub fn drag_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
     let mut visc: Vec<(String, Vec<(f64, f64)>)> =
         vec![("Keyes".into(), vec![]), ("Sutherland".into(), vec![]), ("Sutherland low-T".into(), vec![])];
     for t in [10.0, 14.0, 20.0, 30.0, 40.0, 50.0, 60.0, 80.0, 100.0, 150.0, 200.0, 300.0, 500.0, 1000.0] {
-        let vals = [Keyes::AIR.viscosity(t), Sutherland::AIR.viscosity(t), corr.viscosity(t), pl.viscosity(t)];
+        let vals = [Keyes::AIR.viscosity(t), Sutherland::AIR.viscosity(t), corr.viscosity(t), pl.viscosity(t)]
+            .map(|v| v.expect("T > 0"));
         let _ = writeln!(
             md,
             "| {t} | {:.3} | {:.3} | {:.3} | {:.3} |",

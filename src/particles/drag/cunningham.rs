@@ -1,7 +1,7 @@
 //! Stokes drag with the Cunningham slip correction,
 //! $f = 1/C_c$, $C_c = 1 + Kn_2\,[A_1 + A_2 e^{-A_3/Kn_2}]$, $Kn_2 = 2\lambda/d$.
 
-use super::{DragInput, DragLaw};
+use super::{DragInput, DragLaw, LawError, check_parameter};
 use crate::real::Real;
 
 /// Cunningham constants $A_1, A_2, A_3$.
@@ -28,7 +28,8 @@ impl CunninghamConstants {
 pub struct StokesCunningham(pub CunninghamConstants);
 
 impl StokesCunningham {
-    /// The slip correction $C_c(Kn)$.
+    /// The slip correction $C_c(Kn) \ge 1$ for $Kn \ge 0$ and non-negative
+    /// constants (the formula; [`DragLaw::stokes_factor`] checks both).
     pub fn correction<T: Real>(&self, kn: T) -> T {
         let kn2 = T::c(2.0) * kn;
         let c = self.0;
@@ -40,7 +41,12 @@ impl DragLaw for StokesCunningham {
     fn name(&self) -> &'static str {
         "Stokes-Cunningham"
     }
-    fn stokes_factor<T: Real>(&self, s: &DragInput<T>) -> T {
-        T::one() / self.correction(s.kn)
+    fn stokes_factor<T: Real>(&self, s: &DragInput<T>) -> Result<T, LawError> {
+        s.check(self.name())?;
+        let c = self.0;
+        for (field, v) in [("a1", c.a1), ("a2", c.a2), ("a3", c.a3)] {
+            check_parameter(self.name(), field, v, v >= 0.0 && v.is_finite(), ">= 0 and finite")?;
+        }
+        Ok(T::one() / self.correction(s.kn))
     }
 }

@@ -3,7 +3,7 @@
 //! reflection (P. S. Epstein, Phys. Rev. 23 (1924) 710). With
 //! $\lambda = (\mu/p)\sqrt{\pi R T/2}$ this is $f = 2\delta/(9\,Kn)$.
 
-use super::{DragInput, DragLaw};
+use super::{DragInput, DragLaw, LawError, check_input, check_parameter};
 use crate::real::Real;
 
 /// Epstein drag with accommodation factor $\delta$.
@@ -24,7 +24,16 @@ impl DragLaw for Epstein {
     fn name(&self) -> &'static str {
         "Epstein"
     }
-    fn stokes_factor<T: Real>(&self, s: &DragInput<T>) -> T {
-        T::c(2.0 * self.delta / 9.0) / s.kn
+    fn stokes_factor<T: Real>(&self, s: &DragInput<T>) -> Result<T, LawError> {
+        s.check(self.name())?;
+        check_parameter(
+            self.name(),
+            "delta",
+            self.delta,
+            (1.0..=1.0 + std::f64::consts::PI / 8.0).contains(&self.delta),
+            "[1, 1 + pi/8]",
+        )?;
+        check_input(self.name(), "Kn", s.kn.value(), s.kn.value() > 0.0, "> 0 (free-molecular law)")?;
+        Ok(T::c(2.0 * self.delta / 9.0) / s.kn)
     }
 }

@@ -6,7 +6,7 @@
 //! Formulas as in `shared/reference/physics-models.md` §2.2 (with the typos of one
 //! public copy avoided: 1.53, 0.03, $M^8$).
 
-use super::{DragInput, DragLaw};
+use super::{DragInput, DragLaw, LawError, check_input};
 use crate::real::Real;
 
 /// Henderson's drag law.
@@ -42,10 +42,14 @@ impl DragLaw for Henderson {
     fn name(&self) -> &'static str {
         "Henderson"
     }
-    fn stokes_factor<T: Real>(&self, s: &DragInput<T>) -> T {
+    fn stokes_factor<T: Real>(&self, s: &DragInput<T>) -> Result<T, LawError> {
+        s.check(self.name())?;
         let (re, m, g, tw) = (s.re, s.mach, s.gamma, s.wall_temperature_ratio);
         let mr = s.mach_over_re();
-        if m.value() <= 1.0 {
+        if m.value() > 1.0 {
+            check_input(self.name(), "Re", re.value(), re.value() > 0.0, "> 0 in the supersonic branches")?;
+        }
+        Ok(if m.value() <= 1.0 {
             sub_f(re, m, mr, g, tw)
         } else if m.value() >= 1.75 {
             sup_cd(re, m, g, tw) * re / T::c(24.0)
@@ -55,6 +59,6 @@ impl DragLaw for Henderson {
             let f1 = sub_f(re, m1, m1 / re, g, tw);
             let c2 = sup_cd(re, m2, g, tw) * re / T::c(24.0);
             f1 + T::c(4.0 / 3.0) * (m - T::one()) * (c2 - f1)
-        }
+        })
     }
 }

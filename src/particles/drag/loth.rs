@@ -3,9 +3,10 @@
 //! (AIAA J. 59 (2021) 3288): the $2\sqrt\pi/(3s)$ term of $C_{D,fm}$ and the
 //! unprimed $C_{D,fm}$ in the Reynolds-number interpolation. Branch switches
 //! at $Re = 45$, $M = 1.45$ ($C_M$) and $M = 0.89$ ($G_M$), constant 42500
-//! (Clift–Gauvin), as in `shared/reference/physics-models.md` §2.3.
+//! (Clift–Gauvin), as in Loth (2008) with Harrison's errata (restated in
+//! `docs/theory/particles.md`).
 
-use super::{DragInput, DragLaw};
+use super::{DragInput, DragLaw, LawError};
 use crate::real::Real;
 
 /// Loth's drag law.
@@ -25,7 +26,8 @@ impl DragLaw for Loth {
     fn name(&self) -> &'static str {
         "Loth"
     }
-    fn stokes_factor<T: Real>(&self, st: &DragInput<T>) -> T {
+    fn stokes_factor<T: Real>(&self, st: &DragInput<T>) -> Result<T, LawError> {
+        st.check(self.name())?;
         let (re, m) = (st.re, st.mach);
         let stokes_re = T::one() + T::c(0.15) * if re.value() > 0.0 { re.powf(0.687) } else { T::zero() };
         if re.value() <= 45.0 {
@@ -42,7 +44,7 @@ impl DragLaw for Loth {
             } else {
                 T::zero()
             };
-            (stokes_re * fkn + fm_part) / (T::one() + m4)
+            Ok((stokes_re * fkn + fm_part) / (T::one() + m4))
         } else {
             let cm = if m.value() <= 1.45 {
                 T::c(5.0 / 3.0) + T::c(2.0 / 3.0) * (T::c(3.0) * (m + T::c(0.1)).ln()).tanh()
@@ -55,7 +57,7 @@ impl DragLaw for Loth {
                 T::c(2e-4) + T::c(8e-4) * (T::c(12.77) * (m - T::c(2.02))).tanh()
             };
             let hm = T::one() - T::c(0.258) * cm / (T::one() + T::c(514.0) * gm);
-            stokes_re * hm + T::c(0.42) * cm / (T::one() + T::c(42500.0) * gm / re.powf(1.16)) * re / T::c(24.0)
+            Ok(stokes_re * hm + T::c(0.42) * cm / (T::one() + T::c(42500.0) * gm / re.powf(1.16)) * re / T::c(24.0))
         }
     }
 }

@@ -1,6 +1,6 @@
 //! Stokes drag, $C_D = 24/Re$ (Stokes 1851), $f = 1$.
 
-use super::{DragInput, DragLaw};
+use super::{DragInput, DragLaw, LawError};
 use crate::real::Real;
 
 /// Stokes drag.
@@ -11,7 +11,8 @@ impl DragLaw for Stokes {
     fn name(&self) -> &'static str {
         "Stokes"
     }
-    fn stokes_factor<T: Real>(&self, _s: &DragInput<T>) -> T {
-        T::one()
+    fn stokes_factor<T: Real>(&self, s: &DragInput<T>) -> Result<T, LawError> {
+        s.check(self.name())?;
+        Ok(T::one())
     }
 }

@@ -38,6 +38,7 @@ where
         if u.len() != dg.n_nodes() {
             return Err(DgError::SizeMismatch { what: "u", expected: dg.n_nodes(), got: u.len() });
         }
+        viscosity.validate().map_err(|e| DgError::InvalidParameter { field: "viscosity", reason: e.to_string() })?;
         Ok(Self { sampler: Sampler::new(dg), u: u.to_vec(), law: *dg.law(), viscosity })
     }
 
@@ -47,13 +48,13 @@ where
         let Some(c) = self.sampler.sample(&self.u, x) else { return Ok(None) };
         let w = self.law.primitive(&c)?;
         let temperature = w.pressure / (w.density * self.law.gas().gas_constant());
-        Ok(Some(GasState {
-            density: w.density,
-            velocity: w.velocity,
-            pressure: w.pressure,
-            temperature,
-            viscosity: self.viscosity.viscosity(temperature),
-        }))
+        // The law was validated in `new` and an admissible state has T > 0; a
+        // temperature that still fails (non-finite) is an inadmissible state.
+        let viscosity = self
+            .viscosity
+            .viscosity(temperature)
+            .map_err(|_| StateError { state: c.to_vec(), reason: "no viscosity at this temperature" })?;
+        Ok(Some(GasState { density: w.density, velocity: w.velocity, pressure: w.pressure, temperature, viscosity }))
     }
 }
 

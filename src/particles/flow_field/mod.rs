@@ -33,6 +33,8 @@
 mod dg_field;
 mod nozzle_jet;
 
+use crate::particles::tracker::TrackerError;
+
 pub use dg_field::EulerDgField;
 pub use nozzle_jet::{
     CHANNEL_WALL_TAG, NOZZLE_WALL_TAG, NozzleJet, TabulatedNozzleJet, area_ratio, mach_from_area_ratio,
@@ -53,6 +55,43 @@ pub struct GasState<const D: usize> {
     pub viscosity: f64,
 }
 
+impl<const D: usize> GasState<D> {
+    /// Checks density, pressure, temperature and viscosity positive and
+    /// finite and the velocity finite; `field` names the state in the error.
+    pub fn validate(&self, field: &'static str) -> Result<(), TrackerError> {
+        let pos = |v: f64| v > 0.0 && v.is_finite();
+        if pos(self.density)
+            && pos(self.pressure)
+            && pos(self.temperature)
+            && pos(self.viscosity)
+            && self.velocity.iter().all(|v| v.is_finite())
+        {
+            Ok(())
+        } else {
+            Err(TrackerError::InvalidParameter {
+                field,
+                reason: format!(
+                    "{self:?}: density, pressure, temperature and viscosity must be positive and finite, the velocity finite"
+                ),
+            })
+        }
+    }
+}
+
+/// Checks $\gamma > 1$ and $R > 0$ (finite).
+pub(crate) fn validate_gas(gamma: f64, r_gas: f64) -> Result<(), TrackerError> {
+    if !(gamma > 1.0 && gamma.is_finite()) {
+        return Err(TrackerError::InvalidParameter { field: "gamma", reason: format!("{gamma} must exceed 1") });
+    }
+    if !(r_gas > 0.0 && r_gas.is_finite()) {
+        return Err(TrackerError::InvalidParameter {
+            field: "r_gas",
+            reason: format!("{r_gas} J/(kg K) must be positive and finite"),
+        });
+    }
+    Ok(())
+}
+
 /// A gas flow field.
 pub trait FlowField<const D: usize>: Sync {
     /// The state at `x` (m) and `t` (s), or `None` outside the field.
@@ -63,6 +102,11 @@ pub trait FlowField<const D: usize>: Sync {
     /// with `Outcome::LeftField`.
     fn contains(&self, x: &[f64; D], t: f64) -> bool {
         self.state(x, t).is_some()
+    }
+    /// Checks the field's parameters (the tracker calls it before a run); the
+    /// default accepts, for fields whose every state is checked where it is made.
+    fn validate(&self) -> Result<(), TrackerError> {
+        Ok(())
     }
     /// Ratio of specific heats.
     fn gamma(&self) -> f64;
@@ -85,11 +129,23 @@ impl<const D: usize> FlowField<D> for UniformFlow<D> {
     fn state(&self, _x: &[f64; D], _t: f64) -> Option<GasState<D>> {
         Some(self.state)
     }
+    fn validate(&self) -> Result<(), TrackerError> {
+        validate_gas(self.gamma, self.r_gas)?;
+        self.state.validate("state")
+    }
     fn gamma(&self) -> f64 {
         self.gamma
     }
     fn gas_constant(&self) -> f64 {
         self.r_gas
+    }
+}
+
+fn validate_rate(field: &'static str, rate: f64) -> Result<(), TrackerError> {
+    if rate.is_finite() {
+        Ok(())
+    } else {
+        Err(TrackerError::InvalidParameter { field, reason: format!("{rate} 1/s must be finite") })
     }
 }
 
@@ -109,6 +165,11 @@ pub struct LinearShear {
 impl FlowField<2> for LinearShear {
     fn state(&self, x: &[f64; 2], _t: f64) -> Option<GasState<2>> {
         Some(GasState { velocity: [self.shear_rate * x[1], 0.0], ..self.base })
+    }
+    fn validate(&self) -> Result<(), TrackerError> {
+        validate_gas(self.gamma, self.r_gas)?;
+        validate_rate("shear_rate", self.shear_rate)?;
+        self.base.validate("base")
     }
     fn gamma(&self) -> f64 {
         self.gamma
@@ -134,6 +195,14 @@ pub struct StagnationFlow {
 impl FlowField<2> for StagnationFlow {
     fn state(&self, x: &[f64; 2], _t: f64) -> Option<GasState<2>> {
         (x[1] >= 0.0).then(|| GasState { velocity: [self.strain_rate * x[0], -self.strain_rate * x[1]], ..self.base })
+    }
+    fn contains(&self, x: &[f64; 2], _t: f64) -> bool {
+        x[1] >= 0.0
+    }
+    fn validate(&self) -> Result<(), TrackerError> {
+        validate_gas(self.gamma, self.r_gas)?;
+        validate_rate("strain_rate", self.strain_rate)?;
+        self.base.validate("base")
     }
     fn gamma(&self) -> f64 {
         self.gamma
@@ -163,6 +232,14 @@ impl FlowField<3> for AxisymmetricStagnationFlow {
     fn state(&self, x: &[f64; 3], _t: f64) -> Option<GasState<3>> {
         let a = self.strain_rate;
         (x[2] >= 0.0).then(|| GasState { velocity: [a * x[0], a * x[1], -2.0 * a * x[2]], ..self.base })
+    }
+    fn contains(&self, x: &[f64; 3], _t: f64) -> bool {
+        x[2] >= 0.0
+    }
+    fn validate(&self) -> Result<(), TrackerError> {
+        validate_gas(self.gamma, self.r_gas)?;
+        validate_rate("strain_rate", self.strain_rate)?;
+        self.base.validate("base")
     }
     fn gamma(&self) -> f64 {
         self.gamma

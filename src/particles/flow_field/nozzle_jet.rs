@@ -237,7 +237,7 @@ impl<V: ViscosityLaw> NozzleJet<V> {
                 return Err(Bad { field, reason });
             }
         }
-        Ok(())
+        self.viscosity.validate().map_err(|e| Bad { field: "viscosity", reason: e.to_string() })
     }
 
     /// Half-height of the channel, nozzle or jet at `x` (m).
@@ -269,19 +269,17 @@ impl<V: ViscosityLaw> NozzleJet<V> {
         ((2.0 / (g - 1.0)) * ((self.p0 / self.back_pressure).powf((g - 1.0) / g) - 1.0)).max(0.0).sqrt()
     }
 
-    fn at_mach(&self, m: f64) -> GasState<2> {
+    fn at_mach(&self, m: f64) -> Result<GasState<2>, TrackerError> {
         let g = self.gamma;
         let t = self.t0 / (1.0 + 0.5 * (g - 1.0) * m * m);
         let p = self.p0 * (t / self.t0).powf(g / (g - 1.0));
         let rho = p / (self.r_gas * t);
         let u = m * (g * self.r_gas * t).sqrt();
-        GasState {
-            density: rho,
-            velocity: [u, 0.0],
-            pressure: p,
-            temperature: t,
-            viscosity: self.viscosity.viscosity(t),
-        }
+        let viscosity = self
+            .viscosity
+            .viscosity(t)
+            .map_err(|e| TrackerError::InvalidParameter { field: "viscosity", reason: e.to_string() })?;
+        Ok(GasState { density: rho, velocity: [u, 0.0], pressure: p, temperature: t, viscosity })
     }
 }
 
@@ -291,12 +289,17 @@ impl<V: ViscosityLaw> FlowField<2> for NozzleJet<V> {
         if !geo.contains(x) {
             return None;
         }
-        let mut g = self.at_mach(self.mach(x[0]));
+        // A valid field ([`NozzleJet::validate`], called by the tracker) has a positive
+        // temperature everywhere, so the viscosity law cannot fail here.
+        let mut g = self.at_mach(self.mach(x[0])).ok()?;
         g.velocity[1] = geo.transverse(x, g.velocity[0]);
         Some(g)
     }
     fn contains(&self, x: &[f64; 2], _t: f64) -> bool {
         self.geometry().contains(x)
+    }
+    fn validate(&self) -> Result<(), TrackerError> {
+        NozzleJet::validate(self)
     }
     fn gamma(&self) -> f64 {
         self.gamma
@@ -331,9 +334,9 @@ impl<V: ViscosityLaw> NozzleJet<V> {
         }
         let n = nodes;
         let x_e = self.expansion_length();
-        let row = |x: f64| {
-            let g = self.at_mach(self.mach(x));
-            [g.density, g.velocity[0], g.pressure, g.temperature, g.viscosity]
+        let row = |x: f64| -> Result<[f64; 5], TrackerError> {
+            let g = self.at_mach(self.mach(x))?;
+            Ok([g.density, g.velocity[0], g.pressure, g.temperature, g.viscosity])
         };
         let node = |j: usize| (j as f64 / (n - 1) as f64).powi(2);
         Ok(TabulatedNozzleJet {
@@ -341,9 +344,9 @@ impl<V: ViscosityLaw> NozzleJet<V> {
             expansion_length: x_e,
             gamma: self.gamma,
             r_gas: self.r_gas,
-            nozzle: (0..n).map(|j| row(-self.nozzle_length * node(j))).collect(),
-            jet: (0..n).map(|j| row(x_e * node(j))).collect(),
-            expanded: row(x_e * 2.0 + 1.0),
+            nozzle: (0..n).map(|j| row(-self.nozzle_length * node(j))).collect::<Result<_, _>>()?,
+            jet: (0..n).map(|j| row(x_e * node(j))).collect::<Result<_, _>>()?,
+            expanded: row(x_e * 2.0 + 1.0)?,
         })
     }
 }

@@ -7,15 +7,21 @@
 //!   1980) \[R\], rarefied and compressible; $M/Re$ from the Knudsen number so it
 //!   stays finite as $\Delta u \to 0$.
 
-use crate::particles::drag::DragInput;
+use crate::particles::drag::{DragInput, LawError, check_input};
 use crate::real::Real;
 
 /// A heat-transfer law.
 pub trait HeatTransferLaw: Send + Sync {
     /// Name for reports.
     fn name(&self) -> &'static str;
-    /// $Nu$ at the particle state and Prandtl number `pr`.
-    fn nusselt<T: Real>(&self, s: &DragInput<T>, pr: f64) -> T;
+    /// $Nu$ at the particle state and Prandtl number `pr` (> 0, finite); an
+    /// error for an input out of range ([`DragInput::check`]).
+    fn nusselt<T: Real>(&self, s: &DragInput<T>, pr: f64) -> Result<T, LawError>;
+}
+
+fn check<T: Real>(law: &'static str, s: &DragInput<T>, pr: f64) -> Result<(), LawError> {
+    s.check(law)?;
+    check_input(law, "Pr", pr, pr > 0.0 && pr.is_finite(), "> 0 and finite")
 }
 
 /// Ranz–Marshall.
@@ -26,8 +32,9 @@ impl HeatTransferLaw for RanzMarshall {
     fn name(&self) -> &'static str {
         "Ranz-Marshall"
     }
-    fn nusselt<T: Real>(&self, s: &DragInput<T>, pr: f64) -> T {
-        T::c(2.0) + T::c(0.6 * pr.powf(1.0 / 3.0)) * s.re.max(T::zero()).sqrt()
+    fn nusselt<T: Real>(&self, s: &DragInput<T>, pr: f64) -> Result<T, LawError> {
+        check(self.name(), s, pr)?;
+        Ok(T::c(2.0) + T::c(0.6 * pr.powf(1.0 / 3.0)) * s.re.sqrt())
     }
 }
 
@@ -39,9 +46,10 @@ impl HeatTransferLaw for CarlsonHoglund {
     fn name(&self) -> &'static str {
         "Carlson-Hoglund"
     }
-    fn nusselt<T: Real>(&self, s: &DragInput<T>, pr: f64) -> T {
-        let re = s.re.max(T::zero());
+    fn nusselt<T: Real>(&self, s: &DragInput<T>, pr: f64) -> Result<T, LawError> {
+        check(self.name(), s, pr)?;
+        let re = s.re;
         let nu0 = T::c(2.0) + T::c(0.459 * pr.powf(0.33)) * if re.value() > 0.0 { re.powf(0.55) } else { T::zero() };
-        nu0 / (T::one() + T::c(3.42 / pr) * s.mach_over_re() * nu0)
+        Ok(nu0 / (T::one() + T::c(3.42 / pr) * s.mach_over_re() * nu0))
     }
 }

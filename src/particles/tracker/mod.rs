@@ -40,7 +40,8 @@ pub use surfaces::{Plane, Polygon, PolygonError, Surface, Surface3d, Wall};
 pub use trajectory::{Trajectory, TrajectorySampling, trajectories_csv};
 
 use super::drag::{
-    CunninghamConstants, DragInput, DragLaw, Epstein, Henderson, Loth, SchillerNaumann, Stokes, StokesCunningham,
+    CunninghamConstants, DragInput, DragLaw, Epstein, Henderson, LawError, Loth, SchillerNaumann, Stokes,
+    StokesCunningham,
 };
 use super::flow_field::FlowField;
 use super::heat::{CarlsonHoglund, HeatTransferLaw, RanzMarshall};
@@ -66,8 +67,8 @@ pub enum DragModel {
 }
 
 impl DragModel {
-    /// The Stokes correction factor $f$.
-    pub fn factor(&self, s: &DragInput<f64>) -> f64 {
+    /// The Stokes correction factor $f$ (errors as [`DragLaw::stokes_factor`]).
+    pub fn factor(&self, s: &DragInput<f64>) -> Result<f64, LawError> {
         match self {
             DragModel::Stokes => Stokes.stokes_factor(s),
             DragModel::SchillerNaumann => SchillerNaumann.stokes_factor(s),
@@ -89,8 +90,8 @@ pub enum HeatModel {
 }
 
 impl HeatModel {
-    /// The Nusselt number at Prandtl number `pr`.
-    pub fn nusselt(&self, s: &DragInput<f64>, pr: f64) -> f64 {
+    /// The Nusselt number at Prandtl number `pr` (errors as [`HeatTransferLaw::nusselt`]).
+    pub fn nusselt(&self, s: &DragInput<f64>, pr: f64) -> Result<f64, LawError> {
         match self {
             HeatModel::RanzMarshall => RanzMarshall.nusselt(s, pr),
             HeatModel::CarlsonHoglund => CarlsonHoglund.nusselt(s, pr),
@@ -311,12 +312,14 @@ impl<const D: usize, F: FlowField<D>, S: Surface<D>> BatchSystem for System<'_, 
     fn dim(&self) -> usize {
         System::dim(self)
     }
-    fn rhs(&self, _i: usize, t: f64, y: &[f64], dy: &mut [f64]) {
+    fn rhs(&self, _i: usize, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
         dy[..D].copy_from_slice(&y[D..2 * D]);
         let x: [f64; D] = std::array::from_fn(|k| y[k]);
         let Some(g) = self.field.state(&x, t) else {
+            // Outside the field: only inside a step that the field-edge event then
+            // cuts at the edge (the state beyond it is never used).
             dy[D..].fill(0.0);
-            return;
+            return Ok(());
         };
         let d = self.particle.diameter;
         let rel: [f64; D] = std::array::from_fn(|k| g.velocity[k] - y[D + k]);
@@ -324,23 +327,27 @@ impl<const D: usize, F: FlowField<D>, S: Surface<D>> BatchSystem for System<'_, 
         let gamma = self.field.gamma();
         let r = self.field.gas_constant();
         let tp = if self.p.thermal.is_some() { y[2 * D] } else { g.temperature };
+        let lambda =
+            mean_free_path(g.viscosity, g.pressure, r, g.temperature).map_err(|e| format!("{e} at x = {x:?}"))?;
         let input = DragInput {
             re: g.density * du * d / g.viscosity,
             mach: du / (gamma * r * g.temperature).sqrt(),
-            kn: mean_free_path(g.viscosity, g.pressure, r, g.temperature) / d,
+            kn: lambda / d,
             gamma,
             wall_temperature_ratio: tp / g.temperature,
         };
-        let k = 18.0 * g.viscosity * self.p.drag.factor(&input) / (self.particle.density * d * d);
+        let f = self.p.drag.factor(&input).map_err(|e| format!("{e} at x = {x:?}"))?;
+        let k = 18.0 * g.viscosity * f / (self.particle.density * d * d);
         for j in 0..D {
             dy[D + j] = k * rel[j];
         }
         if let Some(th) = &self.p.thermal {
             let conductivity = g.viscosity * gamma * r / ((gamma - 1.0) * th.prandtl);
-            let nu = th.law.nusselt(&input, th.prandtl);
+            let nu = th.law.nusselt(&input, th.prandtl).map_err(|e| format!("{e} at x = {x:?}"))?;
             dy[2 * D] =
                 6.0 * nu * conductivity * (g.temperature - tp) / (self.particle.density * th.specific_heat * d * d);
         }
+        Ok(())
     }
     fn n_events(&self) -> usize {
         self.surfaces.len() + 2 * D + 1
@@ -464,6 +471,7 @@ pub fn track<const D: usize, F: FlowField<D>, S: Surface<D>>(
     params: TrackerParams<D>,
 ) -> Result<TrackResult, TrackerError> {
     validate(&particle, &params)?;
+    field.validate()?;
     validate_surfaces(surfaces)?;
     validate_starts(field, starts, &params)?;
     let thermal = params.thermal.is_some();
