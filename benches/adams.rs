@@ -62,7 +62,7 @@ fn benches(c: &mut Criterion) {
                 pool.install(|| {
                     let mut batch = AdamsBatch::new(2, fixed(2e-5 / steps_each as f64), vec![0.0; m], vec![0.0; 2 * m])
                         .expect("batch");
-                    black_box(batch.integrate(&Drag, 2e-5))
+                    black_box(batch.integrate(&Drag, 2e-5).expect("same size"))
                 })
             })
         });

@@ -36,7 +36,7 @@
 //! let u = dg.project(|x| [x[0].sin()]);
 //! let mut du = vec![[0.0]; u.len()];
 //! dg.rhs(&u, 0.0, &mut du)?;             // du/dt, no allocation
-//! let dt = dg.max_dt(&u, 0.8);           // CFL step for explicit Runge-Kutta
+//! let dt = dg.max_dt(&u, 0.0, 0.8)?;     // CFL step for explicit Runge-Kutta
 //! assert!(dt > 0.0 && du.iter().all(|v| v[0].is_finite()));
 //! # Ok::<(), kinspray::Error>(())
 //! ```

@@ -240,7 +240,7 @@ fn batches_are_bitwise_independent_of_the_thread_count() {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
         pool.install(|| {
             let mut b = AdamsBatch::new(2, kepler_adaptive(1e-8).0, vec![0.0; m], y0.clone()).unwrap();
-            let stats = b.integrate(&Oscillators, 20.0);
+            let stats = b.integrate(&Oscillators, 20.0).unwrap();
             (b.y.clone(), b.t.clone(), b.outcome.clone(), stats)
         })
     };

@@ -38,7 +38,7 @@ fn setup(cells: usize) -> (EulerDg, Vec<[f64; 4]>) {
 #[test]
 fn a_resumed_run_ends_bit_for_bit_where_the_uninterrupted_run_does() {
     let (mut dg, u0) = setup(4);
-    let dt = dg.max_dt(&u0, 0.5);
+    let dt = dg.max_dt(&u0, 0.0, 0.5).unwrap();
     let n = u0.len() * 4;
     // Uninterrupted: 20 steps.
     let mut y: Vec<f64> = u0.as_flattened().to_vec();

@@ -40,7 +40,7 @@ fn polynomials_of_the_element_space_are_reproduced_exactly() {
     let u = d.project(|x| [p(x)]);
     let s = Sampler::new(&d);
     for x in points::<2>(500, 0.0, 1.0, 1).iter().map(|q| [-1.0 + 3.0 * q[0], 1.5 * q[1]]) {
-        let v = s.sample(&u, &x).expect("inside")[0];
+        let v = s.sample(&u, &x).unwrap().expect("inside")[0];
         assert!((v - p(&x)).abs() <= 1e-12 * (1.0 + p(&x).abs()), "at {x:?}: {v} vs {}", p(&x));
     }
     let mesh = CartesianMesh::<3>::new([0.0; 3], [1.0, 2.0, 0.5], [2, 3, 2], [true; 3]).build().unwrap();
@@ -49,7 +49,7 @@ fn polynomials_of_the_element_space_are_reproduced_exactly() {
     let u = d.project(|x| [q(x)]);
     let s = Sampler::new(&d);
     for x in points::<3>(300, 0.0, 1.0, 2).iter().map(|r| [r[0], 2.0 * r[1], 0.5 * r[2]]) {
-        assert!((s.sample(&u, &x).unwrap()[0] - q(&x)).abs() <= 1e-12);
+        assert!((s.sample(&u, &x).unwrap().unwrap()[0] - q(&x)).abs() <= 1e-12);
     }
 }
 
@@ -65,7 +65,7 @@ fn the_inverse_map_is_exact_on_perturbed_meshes() {
         for x in points::<2>(400, 0.0, 1.0, 3) {
             let at = s.locate(&x).expect("inside");
             assert!(at.reference.iter().all(|v| v.abs() <= 1.0));
-            let back = s.evaluate(&coords, &at);
+            let back = s.evaluate(&coords, &at).unwrap();
             assert!(
                 (back[0] - x[0]).abs() < 1e-12 && (back[1] - x[1]).abs() < 1e-12,
                 "N = {degree}: {x:?} -> {back:?}"
@@ -82,7 +82,7 @@ fn the_inverse_map_is_exact_on_perturbed_meshes() {
     let s = Sampler::new(&d);
     let coords: Vec<[f64; 3]> = d.node_coordinates().to_vec();
     for x in points::<3>(300, 0.0, 1.0, 4) {
-        let back = s.evaluate(&coords, &s.locate(&x).expect("inside"));
+        let back = s.evaluate(&coords, &s.locate(&x).expect("inside")).unwrap();
         assert!((0..3).all(|c| (back[c] - x[c]).abs() < 1e-12), "{x:?} -> {back:?}");
     }
 }
@@ -105,7 +105,7 @@ fn interpolation_converges_at_order_n_plus_one_on_three_resolutions() {
             let d = bounded(&mesh, degree);
             let u = d.project(|x| [f(x)]);
             let s = Sampler::new(&d);
-            let e = probe.iter().map(|x| (s.sample(&u, x).unwrap()[0] - f(x)).abs()).fold(0.0, f64::max);
+            let e = probe.iter().map(|x| (s.sample(&u, x).unwrap().unwrap()[0] - f(x)).abs()).fold(0.0, f64::max);
             errors.push(e);
             h.push(1.0 / (3 << level) as f64);
         }
@@ -121,10 +121,10 @@ fn points_outside_the_mesh_are_none() {
     let s = Sampler::new(&d);
     let u = d.project(|x| [x[0]]);
     for x in [[-0.01, 0.5], [0.5, 1.01], [2.0, 2.0], [f64::NAN, 0.5], [0.5, f64::INFINITY]] {
-        assert!(s.sample(&u, &x).is_none(), "{x:?}");
+        assert!(s.sample(&u, &x).unwrap().is_none(), "{x:?}");
     }
     // The boundary itself belongs to the mesh.
     for x in [[0.0, 0.5], [1.0, 1.0], [0.25, 0.0]] {
-        assert!((s.sample(&u, &x).expect("on the boundary")[0] - x[0]).abs() < 1e-13);
+        assert!((s.sample(&u, &x).unwrap().expect("on the boundary")[0] - x[0]).abs() < 1e-13);
     }
 }

@@ -8,7 +8,7 @@
 //! by the domain volume), $\|e\|_{L^\infty}$ = the largest $|e|$ over the
 //! quadrature points and the solution nodes.
 
-use super::{Dg, VolumeIntegral};
+use super::{Dg, DgError, VolumeIntegral};
 use crate::basis::{DenseMatrix, TensorIndex};
 use crate::equations::ConservationLaw;
 use crate::quadrature::gauss_legendre;
@@ -32,8 +32,15 @@ where
     F: NumericalFlux<D, NV, L>,
     V: VolumeIntegral<D, NV, L>,
 {
-    /// The error of `u` against `exact(x, t)`.
-    pub fn errors(&self, u: &[[f64; NV]], t: f64, exact: impl Fn(&[f64; D], f64) -> [f64; NV]) -> ErrorNorms {
+    /// The error of `u` against `exact(x, t)`; an error if `u` is not of this
+    /// discretisation.
+    pub fn errors(
+        &self,
+        u: &[[f64; NV]],
+        t: f64,
+        exact: impl Fn(&[f64; D], f64) -> [f64; NV],
+    ) -> Result<ErrorNorms, DgError> {
+        self.check_len("u", u.len())?;
         let n = self.ops.n();
         let rule = gauss_legendre(2 * n).expect("2n >= 2 points");
         let nq = rule.len();
@@ -89,7 +96,7 @@ where
                 }
             }
         }
-        ErrorNorms { l1: l1.to_vec(), l2: l2.iter().map(|v| v.sqrt()).collect(), linf: linf.to_vec() }
+        Ok(ErrorNorms { l1: l1.to_vec(), l2: l2.iter().map(|v| v.sqrt()).collect(), linf: linf.to_vec() })
     }
 
     /// Jacobian at a quadrature point from the derivative of the interpolated
@@ -113,8 +120,9 @@ where
 
     /// The discrete integral $\sum_e \sum_i w_i J_i \mathbf u_i$ of every
     /// variable: the totals that the scheme conserves exactly with periodic
-    /// or flux-balanced boundaries.
-    pub fn integral(&self, u: &[[f64; NV]]) -> [f64; NV] {
+    /// or flux-balanced boundaries. An error if `u` is not of this discretisation.
+    pub fn integral(&self, u: &[[f64; NV]]) -> Result<[f64; NV], DgError> {
+        self.check_len("u", u.len())?;
         let nn = self.tensor.len();
         let wt: Vec<f64> =
             (0..nn).map(|i| self.tensor.multi(i).iter().map(|&k| self.ops.weights[k]).product()).collect();
@@ -125,6 +133,6 @@ where
                 tot[k] += w * ui[k];
             }
         }
-        tot
+        Ok(tot)
     }
 }

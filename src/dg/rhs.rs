@@ -15,17 +15,43 @@ where
 {
     /// Evaluates $d\mathbf u/dt$ at time `t` into `du` (same layout as `u`).
     ///
-    /// Returns [`DgError::InvalidState`] naming time, element, node and state
-    /// if a state is inadmissible for the equation or the result is not finite.
+    /// Returns [`DgError::SizeMismatch`] if `u` or `du` is not of this
+    /// discretisation, and [`DgError::InvalidState`] naming time, element,
+    /// node and state if a state is inadmissible for the equation or the
+    /// result is not finite. The error is deterministic, the same in serial
+    /// and parallel mode: the first inadmissible node in element order, else
+    /// the first element whose right-hand side is not finite.
     pub fn rhs(&mut self, u: &[[f64; NV]], t: f64, du: &mut [[f64; NV]]) -> Result<(), DgError> {
-        let nn = self.tensor.len();
-        assert_eq!(u.len(), self.n_elements * nn, "solution has the wrong length");
-        assert_eq!(du.len(), u.len(), "du has the wrong length");
+        self.check_len("u", u.len())?;
+        self.check_len("du", du.len())?;
         self.rhs_calls += 1;
         let mut face_flux = std::mem::take(&mut self.face_flux);
-        let result = self.evaluate(u, t, &mut face_flux, du);
+        let mut result = self.evaluate(u, t, &mut face_flux, du);
+        if result.is_err() {
+            // Rare path: name the culprit deterministically, not the first thread's find.
+            result = self.first_failure(u, t, &face_flux, du);
+        }
         self.face_flux = face_flux;
         result
+    }
+
+    /// The first inadmissible node in element order, else the first element
+    /// (in order) whose right-hand side is not finite.
+    fn first_failure(
+        &self,
+        u: &[[f64; NV]],
+        t: f64,
+        face_flux: &[[f64; NV]],
+        du: &mut [[f64; NV]],
+    ) -> Result<(), DgError> {
+        let nn = self.tensor.len();
+        for (g, ug) in u.iter().enumerate() {
+            if let Err(err) = self.law.check_state(ug) {
+                return Err(self.state_error(t, g / nn, g % nn, ug, err.reason.to_string()));
+            }
+        }
+        let n = Dynamic(self.ops.n());
+        du.chunks_mut(nn).enumerate().try_for_each(|(e, out)| self.element(n, u, face_flux, t, e, out))
     }
 
     /// Face fluxes into `face_flux`, then every element into `du`, with the
@@ -161,7 +187,7 @@ where
         Ok(())
     }
 
-    fn state_error(&self, t: f64, e: usize, i: usize, u: &[f64; NV], reason: String) -> DgError {
+    pub(super) fn state_error(&self, t: f64, e: usize, i: usize, u: &[f64; NV], reason: String) -> DgError {
         DgError::InvalidState {
             time: t,
             element: e,

@@ -25,7 +25,7 @@
 //! A point on a face shared by two elements is found in one of them; the DG
 //! solution is discontinuous there, so the value is that element's trace.
 
-use super::{Dg, MAX_DEGREE, VolumeIntegral};
+use super::{Dg, DgError, MAX_DEGREE, VolumeIntegral};
 use crate::basis::{DenseMatrix, LagrangeBasis};
 use crate::equations::ConservationLaw;
 use crate::riemann::NumericalFlux;
@@ -234,16 +234,31 @@ impl<const D: usize> Sampler<D> {
         None
     }
 
-    /// The nodal field `u` at a located point.
-    pub fn evaluate<const NV: usize>(&self, u: &[[f64; NV]], at: &Location<D>) -> [f64; NV] {
-        let (l, _) = self.weights(&at.reference);
-        self.contract(at.element, &std::array::from_fn(|d| &l[d]), |i| u[i])
+    fn check_len(&self, got: usize) -> Result<(), DgError> {
+        let expected = self.x.len();
+        if got == expected { Ok(()) } else { Err(DgError::SizeMismatch { what: "u", expected, got }) }
     }
 
-    /// The nodal field `u` at `x`, or `None` outside the mesh.
-    pub fn sample<const NV: usize>(&self, u: &[[f64; NV]], x: &[f64; D]) -> Option<[f64; NV]> {
-        assert_eq!(u.len(), self.x.len(), "field has the wrong length");
-        self.locate(x).map(|at| self.evaluate(u, &at))
+    /// The nodal field `u` at a located point; an error if `u` is not a field
+    /// on the sampler's nodes (length) or `at` names no element of it.
+    pub fn evaluate<const NV: usize>(&self, u: &[[f64; NV]], at: &Location<D>) -> Result<[f64; NV], DgError> {
+        self.check_len(u.len())?;
+        if at.element >= self.boxes.len() {
+            return Err(DgError::InvalidParameter {
+                field: "at.element",
+                reason: format!("element {} of a mesh of {}", at.element, self.boxes.len()),
+            });
+        }
+        let (l, _) = self.weights(&at.reference);
+        Ok(self.contract(at.element, &std::array::from_fn(|d| &l[d]), |i| u[i]))
+    }
+
+    /// The nodal field `u` at `x`, or `None` outside the mesh; an error if `u`
+    /// is not a field on the sampler's nodes.
+    pub fn sample<const NV: usize>(&self, u: &[[f64; NV]], x: &[f64; D]) -> Result<Option<[f64; NV]>, DgError> {
+        self.check_len(u.len())?;
+        let Some(at) = self.locate(x) else { return Ok(None) };
+        self.evaluate(u, &at).map(Some)
     }
 }
 

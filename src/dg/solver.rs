@@ -232,18 +232,45 @@ where
         self.geometry.x.iter().map(f).collect()
     }
 
+    /// A slice of this discretisation's length, or [`DgError::SizeMismatch`].
+    pub(crate) fn check_len(&self, what: &'static str, got: usize) -> Result<(), DgError> {
+        let expected = self.n_nodes();
+        if got == expected { Ok(()) } else { Err(DgError::SizeMismatch { what, expected, got }) }
+    }
+
     /// The largest stable time step for explicit Runge–Kutta at Courant number
-    /// `cfl`: $\Delta t = \text{cfl}\cdot 2 / \big((N+1)\max_i \sum_d \lambda(\mathbf u_i, J\mathbf a^d_i)/J_i\big)$.
-    pub fn max_dt(&self, u: &[[f64; NV]], cfl: f64) -> f64 {
+    /// `cfl` for the solution `u` at time `t`:
+    /// $\Delta t = \text{cfl}\cdot 2 / \big((N+1)\max_i \sum_d \lambda(\mathbf u_i, J\mathbf a^d_i)/J_i\big)$.
+    ///
+    /// Errors: `cfl` not positive and finite, `u` of another length, an
+    /// inadmissible state (the first in element order, named with `t`) or a
+    /// non-finite wave speed. Where every wave speed is zero (e.g. advection
+    /// at zero velocity) no step is limited and the result is `f64::INFINITY`.
+    pub fn max_dt(&self, u: &[[f64; NV]], t: f64, cfl: f64) -> Result<f64, DgError> {
+        if !(cfl > 0.0 && cfl.is_finite()) {
+            return Err(DgError::InvalidParameter {
+                field: "cfl",
+                reason: format!("{cfl} must be positive and finite"),
+            });
+        }
+        self.check_len("u", u.len())?;
+        let nn = self.tensor.len();
         let mut worst: f64 = 0.0;
         for (i, ui) in u.iter().enumerate() {
+            if let Err(err) = self.law.check_state(ui) {
+                return Err(self.state_error(t, i / nn, i % nn, ui, err.reason.to_string()));
+            }
             let mut s = 0.0;
             for d in 0..D {
                 s += self.law.max_wave_speed(ui, &self.geometry.metric[i][d]);
             }
-            worst = worst.max(s * self.inv_jacobian[i]);
+            let rate = s * self.inv_jacobian[i];
+            if !rate.is_finite() {
+                return Err(self.state_error(t, i / nn, i % nn, ui, format!("non-finite wave speed ({s:e})")));
+            }
+            worst = worst.max(rate);
         }
-        if worst > 0.0 { cfl * 2.0 / (self.ops.n() as f64 * worst) } else { f64::INFINITY }
+        Ok(if worst > 0.0 { cfl * 2.0 / (self.ops.n() as f64 * worst) } else { f64::INFINITY })
     }
 }
 
@@ -257,8 +284,13 @@ where
 {
     type Error = DgError;
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), DgError> {
-        let (u, _) = y.as_chunks::<NV>();
-        let (du, _) = dy.as_chunks_mut::<NV>();
+        let (u, ru) = y.as_chunks::<NV>();
+        let (du, rdu) = dy.as_chunks_mut::<NV>();
+        if !ru.is_empty() || !rdu.is_empty() {
+            let what = if ru.is_empty() { "dy" } else { "y" };
+            let got = if ru.is_empty() { dy.len() } else { y.len() };
+            return Err(DgError::SizeMismatch { what, expected: self.n_nodes() * NV, got });
+        }
         Dg::rhs(self, u, t, du)
     }
 }

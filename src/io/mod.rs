@@ -28,7 +28,7 @@
 //!         density: 1.2 + 0.1 * (6.0 * x[0]).sin(), velocity: [50.0, 0.0], pressure: 1e5 }))),
 //! };
 //! let mut y = u.as_flattened().to_vec();
-//! let dt = dg.max_dt(&u, 0.5);
+//! let dt = dg.max_dt(&u, 0.0, 0.5)?;
 //! let mut rk = LowStorageRk::carpenter_kennedy_rk45(y.len());
 //! for _ in 0..10 {
 //!     rk.step(&mut dg, t, &mut y, dt, None)?;

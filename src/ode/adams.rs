@@ -211,6 +211,12 @@ impl Method {
                     reason: "non-negative, not both zero".into(),
                 });
             }
+            StepControl::Adaptive { initial_step: Some(h0), .. } if !(h0 > 0.0 && h0.is_finite()) => {
+                return Err(OdeError::InvalidParameter {
+                    field: "initial_step",
+                    reason: format!("{h0} is not a positive, finite step"),
+                });
+            }
             _ => {}
         }
         let (cab, cam) =
@@ -766,7 +772,7 @@ impl AdamsBashforthMoulton {
         t_end: f64,
         events: Option<&mut dyn EventFunction>,
     ) -> Result<AbmOutcome, OdeError> {
-        assert_eq!(y.len(), self.n, "state has the wrong size");
+        super::check_size(self.n, y.len())?;
         if t0 != self.t {
             self.t = t0;
             self.count = 0;

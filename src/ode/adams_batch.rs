@@ -146,8 +146,10 @@ impl AdamsBatch {
     /// Systems that reached an earlier end time continue from it (with their
     /// history), so a run can be split into segments; stopped and failed
     /// systems stay as they are.
-    pub fn integrate<B: BatchSystem>(&mut self, sys: &B, t_end: f64) -> AbmStats {
-        assert_eq!(sys.dim(), self.n, "batch system size");
+    ///
+    /// An error (and nothing integrated) if `sys` has another size than the batch.
+    pub fn integrate<B: BatchSystem>(&mut self, sys: &B, t_end: f64) -> Result<AbmStats, OdeError> {
+        super::check_size(self.n, sys.dim())?;
         let (n, method, ne) = (self.n, self.method, sys.n_events());
         let chunks = self
             .t
@@ -162,7 +164,7 @@ impl AdamsBatch {
             .zip(self.stiff_run.par_iter_mut())
             .zip(self.outcome.par_iter_mut())
             .enumerate();
-        chunks
+        Ok(chunks
             .fold(
                 || (Workspace::new(n, ne), AbmStats::default()),
                 |(mut ws, mut stats),
@@ -186,6 +188,6 @@ impl AdamsBatch {
             .reduce(AbmStats::default, |mut a, b| {
                 a.add(&b);
                 a
-            })
+            }))
     }
 }

@@ -110,6 +110,22 @@ impl ExplicitRungeKutta {
             });
         }
         check_interval(t0, t1, 1.0)?;
+        super::check_size(self.stage.len(), y.len())?;
+        if let Some(h0) = params.initial_step
+            && !(h0 > 0.0 && h0.is_finite())
+        {
+            return Err(OdeError::InvalidParameter {
+                field: "initial_step",
+                reason: format!("{h0} is not a positive, finite step"),
+            });
+        }
+        if !(params.max_step > 0.0) || !(params.min_step >= 0.0 && params.min_step.is_finite()) {
+            return Err(OdeError::InvalidParameter {
+                field: "min_step/max_step",
+                reason: format!("[{}, {}] must satisfy 0 <= min_step < max_step", params.min_step, params.max_step),
+            });
+        }
+        let bound = super::growth_bound(y, self.growth_limit);
         let before = self.stats;
         let n = y.len();
         let b = self.tableau.b.clone();
@@ -153,6 +169,7 @@ impl ExplicitRungeKutta {
                 if let Some(f) = hook.as_mut() {
                     f(t + hh, &mut y_new);
                 }
+                super::check_bounded(t + hh, &y_new, bound)?;
                 y.copy_from_slice(&y_new);
                 t = if last { t1 } else { t + hh };
                 self.stats.steps += 1;

@@ -1,6 +1,9 @@
 //! Explicit Runge–Kutta integration by Butcher tableau, fixed step.
 
-use super::{ButcherTableau, IntegrationStats, OdeError, OdeSystem, StageHook, check_finite, equal_steps, stats_since};
+use super::{
+    ButcherTableau, DEFAULT_GROWTH_LIMIT, IntegrationStats, OdeError, OdeSystem, StageHook, check_bounded, check_size,
+    check_step, equal_steps, growth_bound, stats_since,
+};
 
 /// An explicit Runge–Kutta integrator with its stage storage ($s + 1$
 /// registers of the system's size, allocated once).
@@ -10,13 +13,26 @@ pub struct ExplicitRungeKutta {
     pub(super) k: Vec<Vec<f64>>,
     pub(super) stage: Vec<f64>,
     pub(super) stats: IntegrationStats,
+    pub(super) growth_limit: Option<f64>,
 }
 
 impl ExplicitRungeKutta {
     /// An integrator for systems of size `n`.
     pub fn new(tableau: ButcherTableau, n: usize) -> Self {
         let s = tableau.stages();
-        Self { tableau, k: vec![vec![0.0; n]; s], stage: vec![0.0; n], stats: IntegrationStats::default() }
+        Self {
+            tableau,
+            k: vec![vec![0.0; n]; s],
+            stage: vec![0.0; n],
+            stats: IntegrationStats::default(),
+            growth_limit: Some(DEFAULT_GROWTH_LIMIT),
+        }
+    }
+
+    /// The growth limit of [`ExplicitRungeKutta::integrate`] and the adaptive
+    /// driver (default [`DEFAULT_GROWTH_LIMIT`]; `None`: no growth check).
+    pub fn set_growth_limit(&mut self, factor: Option<f64>) {
+        self.growth_limit = factor;
     }
 
     /// The method.
@@ -80,15 +96,30 @@ impl ExplicitRungeKutta {
         }
     }
 
-    /// One step of size `h` from `(t, y)`, in place.
+    /// One step of size `h` > 0 from `(t, y)`, in place; an error for a state
+    /// of another size, a non-positive step or a non-finite result.
     pub fn step<S: OdeSystem>(
         &mut self,
         sys: &mut S,
         t: f64,
         y: &mut [f64],
         h: f64,
-        mut hook: Option<StageHook<'_>>,
+        hook: Option<StageHook<'_>>,
     ) -> Result<(), OdeError> {
+        self.step_bounded(sys, t, y, h, hook, (0.0, f64::INFINITY))
+    }
+
+    fn step_bounded<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        y: &mut [f64],
+        h: f64,
+        mut hook: Option<StageHook<'_>>,
+        bound: (f64, f64),
+    ) -> Result<(), OdeError> {
+        check_size(self.stage.len(), y.len())?;
+        check_step(t, h)?;
         self.stages(sys, t, y, h, false, &mut hook)?;
         let b = std::mem::take(&mut self.tableau.b);
         self.combine(y, h, &b);
@@ -97,10 +128,11 @@ impl ExplicitRungeKutta {
             f(t + h, y);
         }
         self.stats.steps += 1;
-        check_finite(t + h, y)
+        check_bounded(t + h, y, bound)
     }
 
-    /// Integrates from `t0` to `t1` with $\lceil (t_1 - t_0)/\Delta t\rceil$ equal steps of at most `dt`.
+    /// Integrates from `t0` to `t1` with $\lceil (t_1 - t_0)/\Delta t\rceil$ equal steps of at most `dt`;
+    /// stops with [`OdeError::Diverged`] past the growth limit.
     pub fn integrate<S: OdeSystem>(
         &mut self,
         sys: &mut S,
@@ -110,8 +142,12 @@ impl ExplicitRungeKutta {
         dt: f64,
         mut hook: Option<StageHook<'_>>,
     ) -> Result<IntegrationStats, OdeError> {
+        check_size(self.stage.len(), y.len())?;
         let before = self.stats;
-        equal_steps(t0, t1, dt, |t, h| self.step(sys, t, y, h, hook.as_deref_mut().map(|f| f as StageHook<'_>)))?;
+        let bound = growth_bound(y, self.growth_limit);
+        equal_steps(t0, t1, dt, |t, h| {
+            self.step_bounded(sys, t, y, h, hook.as_deref_mut().map(|f| f as StageHook<'_>), bound)
+        })?;
         Ok(stats_since(self.stats, before))
     }
 }

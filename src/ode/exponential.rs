@@ -49,6 +49,7 @@ pub struct ExponentialRk2 {
     rest_a: Vec<f64>,
     a: Vec<f64>,
     stats: IntegrationStats,
+    growth_limit: Option<f64>,
 }
 
 impl ExponentialRk2 {
@@ -61,7 +62,14 @@ impl ExponentialRk2 {
             rest_a: vec![0.0; n],
             a: vec![0.0; n],
             stats: IntegrationStats::default(),
+            growth_limit: Some(super::DEFAULT_GROWTH_LIMIT),
         }
+    }
+
+    /// The growth limit of [`ExponentialRk2::integrate`] (default
+    /// [`super::DEFAULT_GROWTH_LIMIT`]; `None`: no growth check).
+    pub fn set_growth_limit(&mut self, factor: Option<f64>) {
+        self.growth_limit = factor;
     }
 
     /// Counters since construction.
@@ -69,8 +77,23 @@ impl ExponentialRk2 {
         self.stats
     }
 
-    /// One step of size `h`; returns the exponential-Euler defect $\max_i |y_{n+1} - a|_i$.
+    /// One step of size `h` > 0; returns the exponential-Euler defect
+    /// $\max_i |y_{n+1} - a|_i$; an error for a state of another size, a
+    /// non-positive step or a non-finite result.
     pub fn step<S: RelaxationSystem>(&mut self, sys: &mut S, t: f64, y: &mut [f64], h: f64) -> Result<f64, OdeError> {
+        self.step_bounded(sys, t, y, h, (0.0, f64::INFINITY))
+    }
+
+    fn step_bounded<S: RelaxationSystem>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        y: &mut [f64],
+        h: f64,
+        bound: (f64, f64),
+    ) -> Result<f64, OdeError> {
+        super::check_size(self.a.len(), y.len())?;
+        super::check_step(t, h)?;
         sys.split(t, y, &mut self.rates, &mut self.rest0).map_err(|e| OdeError::rhs(t, e))?;
         for i in 0..y.len() {
             let (p1, _) = phi12(-self.rates[i] * h);
@@ -89,7 +112,7 @@ impl ExponentialRk2 {
             y[i] = y1;
         }
         self.stats.steps += 1;
-        super::check_finite(t1, y)?;
+        super::check_bounded(t1, y, bound)?;
         Ok(defect)
     }
 
@@ -102,8 +125,10 @@ impl ExponentialRk2 {
         t1: f64,
         dt: f64,
     ) -> Result<IntegrationStats, OdeError> {
+        super::check_size(self.a.len(), y.len())?;
         let before = self.stats;
-        super::equal_steps(t0, t1, dt, |t, h| self.step(sys, t, y, h).map(|_| ()))?;
+        let bound = super::growth_bound(y, self.growth_limit);
+        super::equal_steps(t0, t1, dt, |t, h| self.step_bounded(sys, t, y, h, bound).map(|_| ()))?;
         Ok(super::stats_since(self.stats, before))
     }
 }

@@ -9,7 +9,10 @@
 //! Phys. 35 (1980) 48–56; M. H. Carpenter, C. A. Kennedy, *Fourth-order
 //! 2N-storage Runge–Kutta schemes*, NASA TM-109112 (1994).
 
-use super::{ButcherTableau, IntegrationStats, OdeError, OdeSystem, StageHook, check_finite, equal_steps, stats_since};
+use super::{
+    ButcherTableau, DEFAULT_GROWTH_LIMIT, IntegrationStats, OdeError, OdeSystem, StageHook, check_bounded, check_size,
+    check_step, equal_steps, growth_bound, stats_since,
+};
 
 /// A 2N-storage Runge–Kutta scheme with its registers.
 #[derive(Clone, Debug)]
@@ -28,6 +31,7 @@ pub struct LowStorageRk {
     pub order: usize,
     acc: Vec<f64>,
     f: Vec<f64>,
+    growth_limit: Option<f64>,
     stats: IntegrationStats,
 }
 
@@ -62,6 +66,7 @@ impl LowStorageRk {
             order: 4,
             acc: vec![0.0; n],
             f: vec![0.0; n],
+            growth_limit: Some(DEFAULT_GROWTH_LIMIT),
             stats: IntegrationStats::default(),
         }
     }
@@ -103,15 +108,36 @@ impl LowStorageRk {
         }
     }
 
-    /// One step of size `h` from `(t, y)`, in place.
+    /// The growth limit of [`LowStorageRk::integrate`] (default
+    /// [`DEFAULT_GROWTH_LIMIT`]; `None`: no growth check).
+    pub fn set_growth_limit(&mut self, factor: Option<f64>) {
+        self.growth_limit = factor;
+    }
+
+    /// One step of size `h` > 0 from `(t, y)`, in place; an error for a state
+    /// of another size, a non-positive step or a non-finite result.
     pub fn step<S: OdeSystem>(
         &mut self,
         sys: &mut S,
         t: f64,
         y: &mut [f64],
         h: f64,
-        mut hook: Option<StageHook<'_>>,
+        hook: Option<StageHook<'_>>,
     ) -> Result<(), OdeError> {
+        self.step_bounded(sys, t, y, h, hook, (0.0, f64::INFINITY))
+    }
+
+    fn step_bounded<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        y: &mut [f64],
+        h: f64,
+        mut hook: Option<StageHook<'_>>,
+        bound: (f64, f64),
+    ) -> Result<(), OdeError> {
+        check_size(self.f.len(), y.len())?;
+        check_step(t, h)?;
         for i in 0..self.a.len() {
             let ti = t + self.c[i] * h;
             sys.rhs(ti, y, &mut self.f).map_err(|e| OdeError::rhs(ti, e))?;
@@ -127,10 +153,11 @@ impl LowStorageRk {
             }
         }
         self.stats.steps += 1;
-        check_finite(t + h, y)
+        check_bounded(t + h, y, bound)
     }
 
-    /// Integrates from `t0` to `t1` with equal steps of at most `dt`.
+    /// Integrates from `t0` to `t1` with equal steps of at most `dt`; stops
+    /// with [`OdeError::Diverged`] past the growth limit.
     pub fn integrate<S: OdeSystem>(
         &mut self,
         sys: &mut S,
@@ -140,8 +167,12 @@ impl LowStorageRk {
         dt: f64,
         mut hook: Option<StageHook<'_>>,
     ) -> Result<IntegrationStats, OdeError> {
+        check_size(self.f.len(), y.len())?;
         let before = self.stats;
-        equal_steps(t0, t1, dt, |t, h| self.step(sys, t, y, h, hook.as_deref_mut().map(|f| f as StageHook<'_>)))?;
+        let bound = growth_bound(y, self.growth_limit);
+        equal_steps(t0, t1, dt, |t, h| {
+            self.step_bounded(sys, t, y, h, hook.as_deref_mut().map(|f| f as StageHook<'_>), bound)
+        })?;
         Ok(stats_since(self.stats, before))
     }
 }

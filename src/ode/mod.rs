@@ -127,6 +127,21 @@ pub enum OdeError {
         /// State at that time.
         state: Vec<f64>,
     },
+    /// The state grew past the integrator's growth limit: an unstable run
+    /// (typically a step above the stability limit), stopped before overflow.
+    #[error(
+        "diverging at t = {time:e} s: max |y| = {norm:e} exceeds {limit:e} (the growth limit times the initial max |y| = {initial:e}); is the step above the stability limit?"
+    )]
+    Diverged {
+        /// Time (s).
+        time: f64,
+        /// $\max_i |y_i|$ now.
+        norm: f64,
+        /// $\max_i |y_i|$ at the start of the integration.
+        initial: f64,
+        /// The bound that was exceeded.
+        limit: f64,
+    },
     /// A parameter is invalid.
     #[error("invalid integrator setting `{field}`: {reason}")]
     InvalidParameter {
@@ -154,11 +169,65 @@ pub struct IntegrationStats {
     pub rhs_evaluations: u64,
 }
 
-pub(crate) fn check_finite(time: f64, y: &[f64]) -> Result<(), OdeError> {
-    match y.iter().position(|v| !v.is_finite()) {
-        Some(index) => Err(OdeError::NonFinite { time, index, value: y[index] }),
-        None => Ok(()),
+/// The default growth limit of the fixed-step and adaptive Runge–Kutta and
+/// exponential drivers: an integration stops with [`OdeError::Diverged`] once
+/// $\max_i|y_i|$ exceeds this factor times its initial value. $10^{10}$ lets a
+/// genuine exponential growth over some 23 e-folds pass and stops an unstable
+/// run (whose error grows by a fixed factor per step) hundreds of orders of
+/// magnitude before overflow. Each integrator's `set_growth_limit` changes it
+/// (`None` turns the check off).
+pub const DEFAULT_GROWTH_LIMIT: f64 = 1e10;
+
+/// The bound $g\max_i|y_{0,i}|$ for growth factor `g` (infinite without a
+/// factor or for a zero initial state).
+pub(crate) fn growth_bound(y0: &[f64], factor: Option<f64>) -> (f64, f64) {
+    let initial = y0.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    match factor {
+        Some(g) if initial > 0.0 && initial.is_finite() => (initial, g * initial),
+        _ => (initial, f64::INFINITY),
     }
+}
+
+/// Finite check and growth check in one pass: `bound` is `(initial, limit)`.
+pub(crate) fn check_bounded(time: f64, y: &[f64], bound: (f64, f64)) -> Result<(), OdeError> {
+    let (ok, norm) = y.iter().fold((true, 0.0f64), |(ok, m), v| (ok & v.is_finite(), m.max(v.abs())));
+    if !ok && let Some(index) = y.iter().position(|v| !v.is_finite()) {
+        return Err(OdeError::NonFinite { time, index, value: y[index] });
+    }
+    if norm > bound.1 {
+        return Err(OdeError::Diverged { time, norm, initial: bound.0, limit: bound.1 });
+    }
+    Ok(())
+}
+
+pub(crate) fn check_finite(time: f64, y: &[f64]) -> Result<(), OdeError> {
+    check_bounded(time, y, (0.0, f64::INFINITY))
+}
+
+/// A state of the size the integrator was built for.
+pub(crate) fn check_size(expected: usize, got: usize) -> Result<(), OdeError> {
+    if expected == got {
+        Ok(())
+    } else {
+        Err(OdeError::InvalidParameter {
+            field: "y",
+            reason: format!("the state has {got} values, the integrator was built for {expected}"),
+        })
+    }
+}
+
+/// A step from a finite time with a positive, finite size.
+pub(crate) fn check_step(t: f64, h: f64) -> Result<(), OdeError> {
+    if !t.is_finite() {
+        return Err(OdeError::InvalidParameter { field: "t", reason: format!("{t} is not a finite time") });
+    }
+    if !(h > 0.0 && h.is_finite()) {
+        return Err(OdeError::InvalidParameter {
+            field: "h",
+            reason: format!("{h} is not a positive, finite step (integration runs forwards)"),
+        });
+    }
+    Ok(())
 }
 
 /// Runs `step(t, h)` over $[t_0, t_1]$ in $\lceil (t_1 - t_0)/\Delta t\rceil$ equal

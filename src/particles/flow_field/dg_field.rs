@@ -45,7 +45,8 @@ where
     /// The state at `x`: `Ok(None)` outside the mesh, an error naming the
     /// interpolated state where it is not admissible.
     pub fn checked_state(&self, x: &[f64; D]) -> Result<Option<GasState<D>>, StateError> {
-        let Some(c) = self.sampler.sample(&self.u, x) else { return Ok(None) };
+        // `u` has the sampler's length (checked in `new`).
+        let Some(c) = self.sampler.sample(&self.u, x).ok().flatten() else { return Ok(None) };
         let w = self.law.primitive(&c)?;
         let temperature = w.pressure / (w.density * self.law.gas().gas_constant());
         // The law was validated in `new` and an admissible state has T > 0; a

@@ -479,7 +479,7 @@ pub fn track<const D: usize, F: FlowField<D>, S: Surface<D>>(
     let n = sys.dim();
     let m = starts.len();
     let mut batch = AdamsBatch::new(n, params.integrator, vec![0.0; m], flat(starts, thermal))?;
-    let stats = batch.integrate(&sys, params.t_max);
+    let stats = batch.integrate(&sys, params.t_max)?;
     let mut outcomes = Vec::with_capacity(m);
     let mut impacts = Vec::new();
     for (i, o) in batch.outcome.iter().enumerate() {
@@ -554,7 +554,7 @@ fn sample<const D: usize, F: FlowField<D>, S: Surface<D>>(
     let mut active = vec![true; picked.len()];
     while t < sys.p.t_max && active.iter().any(|a| *a) {
         t = (t + s.interval).min(sys.p.t_max);
-        batch.integrate(sys, t);
+        batch.integrate(sys, t)?;
         for (j, tr) in out.iter_mut().enumerate() {
             if !active[j] {
                 continue;

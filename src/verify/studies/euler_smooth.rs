@@ -330,10 +330,10 @@ where
         dg = dg.with_source(ManufacturedSource { law, solution: sol.clone() });
     }
     let u0 = dg.project(|x| sol.at(x, 0.0));
-    let dt = reduced_dt(dg.max_dt(&u0, 0.5), degree, h, h0);
+    let dt = reduced_dt(dg.max_dt(&u0, 0.0, 0.5)?, degree, h, h0);
     let y = integrate_ck45(&mut dg, &u0, t_end, dt)?;
     let (u, _) = y.as_chunks::<NV>();
-    let e = dg.errors(u, t_end, |x, t| sol.at(x, t));
+    let e = dg.errors(u, t_end, |x, t| sol.at(x, t))?;
     Ok((dg.n_nodes(), std::array::from_fn(|k| e.l2[k]), e.linf[0]))
 }
 
@@ -438,7 +438,7 @@ pub fn vortex_work_point(degree: usize, cells: usize, rk: EulerRk, flux: VortexF
             )
             .ok()?;
             let u0 = dg.project(|x| sol.at(x, 0.0));
-            let dt = dg.max_dt(&u0, 0.5);
+            let dt = dg.max_dt(&u0, 0.0, 0.5).ok()?;
             let mut y: Vec<f64> = u0.as_flattened().to_vec();
             let start = std::time::Instant::now();
             let ode = &mut dg;
@@ -454,7 +454,7 @@ pub fn vortex_work_point(degree: usize, cells: usize, rk: EulerRk, flux: VortexF
             .ok()?;
             let wall_time = start.elapsed().as_secs_f64();
             let (u, _) = y.as_chunks::<4>();
-            let error = dg.errors(u, t_end, |x, t| sol.at(x, t)).l2[0];
+            let error = dg.errors(u, t_end, |x, t| sol.at(x, t)).ok()?.l2[0];
             error.is_finite().then_some(EulerWorkPoint {
                 degree,
                 cells,
