@@ -152,9 +152,63 @@ fn one_d_lines_and_degree_zero_vertices() {
     for c in 0..g.types.len() {
         assert!(corner(&g, c, 1)[0] > corner(&g, c, 0)[0]);
     }
-    let mesh = CartesianMesh::<2>::cube(0.0, 1.0, 3, true).build().unwrap();
-    let g = check::<2, 4>(&mesh, 0, "euler-p0.vtu");
-    assert!(g.types.iter().all(|t| *t == CellType::Vertex));
+}
+
+/// Degree 0 (finite volume): one cell per element on the element's vertices
+/// (ParaView shows cells, not points), every corner carrying the element's
+/// value; the cells are oriented like the elements. Fails on the old output,
+/// which wrote one vertex per element.
+#[test]
+fn degree_zero_writes_one_cell_per_element() {
+    fn run<const D: usize, const NV: usize>(mesh: &UnstructuredMesh<D>, kind: CellType, name: &str)
+    where
+        Euler<D>: ConservationLaw<D, NV>,
+    {
+        let law = Euler::<D>::new(IdealGas::AIR);
+        let params = DgParams { degree: 0, ..Default::default() };
+        let dg = Dg::new(mesh, law, Hllc::default(), WeakForm, BoundaryConditions::new(), params).unwrap();
+        let u = dg.project(|x| state::<D, NV>(&law, x));
+        let p: Vec<f64> = u.iter().map(|s| law.pressure(s)).collect();
+        let path = scratch(name);
+        dg.write_vtu(&path, &u, &[PointField { name: "pressure", components: 1, values: &p }]).unwrap();
+        let g = read(&path);
+        let m = 1 << D;
+        assert_eq!(g.types, vec![kind; mesh.n_elements()]);
+        assert_eq!(g.points.len(), 3 * m * mesh.n_elements());
+        assert_eq!(g.element, (0..mesh.n_elements()).map(|e| e as f64).collect::<Vec<_>>());
+        for e in 0..mesh.n_elements() {
+            // The cell's corners are the element's vertices (in some order), its centre the node.
+            let verts = mesh.element_vertices(e);
+            let cell = &g.conn[e * m..(e + 1) * m];
+            let mut centre = [0.0; 3];
+            for &c in cell {
+                let x = &g.points[3 * c as usize..3 * c as usize + 3];
+                assert!(verts.iter().any(|&v| (0..D).all(|d| mesh.vertices()[v][d] == x[d])), "element {e}: {x:?}");
+                for d in 0..3 {
+                    centre[d] += x[d] / m as f64;
+                }
+                for k in 0..NV {
+                    assert_eq!(g.point[k].1[c as usize], u[e][k]);
+                }
+                assert_eq!(g.point[NV].1[c as usize], p[e]);
+            }
+            for d in 0..D {
+                assert!((centre[d] - dg.node_coordinates()[e][d]).abs() < 1e-12);
+            }
+        }
+        if D == 2 {
+            for c in 0..g.types.len() {
+                let (a, b, d) = (corner(&g, c, 0), corner(&g, c, 1), corner(&g, c, 3));
+                let area = (b[0] - a[0]) * (d[1] - a[1]) - (b[1] - a[1]) * (d[0] - a[0]);
+                assert!(area > 0.0, "cell {c} has area {area}");
+            }
+        }
+    }
+    run::<1, 3>(&CartesianMesh::<1>::new([0.0], [1.0], [4], [true]).build().unwrap(), CellType::Line, "p0-1d.vtu");
+    let mut quads = CartesianMesh::<2>::cube(0.0, 1.0, 4, true).build().unwrap();
+    quads.perturb(0.2, 7).unwrap();
+    run::<2, 4>(&quads, CellType::Quad, "p0-2d.vtu");
+    run::<3, 5>(&CartesianMesh::<3>::cube(0.0, 1.0, 2, true).build().unwrap(), CellType::Hexahedron, "p0-3d.vtu");
 }
 
 #[test]

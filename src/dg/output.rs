@@ -15,7 +15,9 @@ where
     /// Writes the solution `u` to the `.vtu` file `path`: one scalar array per
     /// conserved variable (named by [`ConservationLaw::variable_names`]) plus
     /// the `extra` fields (derived quantities such as pressure or Mach number),
-    /// on every element's linear sub-cells (see [`crate::io::vtk`]).
+    /// on every element's linear sub-cells (see [`crate::io::vtk`]). At degree 0
+    /// each element is one cell (line, quad or hexahedron on its vertices)
+    /// carrying its value at every corner, so ParaView shows the cells.
     pub fn write_vtu(&self, path: &Path, u: &[[f64; NV]], extra: &[PointField]) -> Result<(), VtkError> {
         if u.len() != self.n_nodes() {
             return Err(VtkError::Invalid {
@@ -28,6 +30,37 @@ where
         let mut fields: Vec<PointField> =
             names.iter().zip(&columns).map(|(name, values)| PointField { name, components: 1, values }).collect();
         fields.extend_from_slice(extra);
+        if self.ops.n() == 1 {
+            // Degree 0: every value repeated at the element's 2^D corners.
+            if let Some(f) = fields.iter().find(|f| f.values.len() != self.n_elements * f.components) {
+                return Err(VtkError::Invalid {
+                    field: "extra",
+                    reason: format!(
+                        "`{}` has {} values for {} nodes of {} components",
+                        f.name,
+                        f.values.len(),
+                        self.n_elements,
+                        f.components
+                    ),
+                });
+            }
+            let m = 1 << D;
+            let spread: Vec<Vec<f64>> = fields
+                .iter()
+                .map(|f| {
+                    (0..self.n_elements)
+                        .flat_map(|e| (0..m).flat_map(move |_| (0..f.components).map(move |c| (e, c))))
+                        .map(|(e, c)| f.values[e * f.components + c])
+                        .collect()
+                })
+                .collect();
+            let cells: Vec<PointField> = fields
+                .iter()
+                .zip(&spread)
+                .map(|(f, values)| PointField { name: f.name, components: f.components, values })
+                .collect();
+            return write_vtu(path, &self.geometry.corners, 2, &cells);
+        }
         write_vtu(path, self.node_coordinates(), self.ops.n(), &fields)
     }
 }

@@ -122,7 +122,9 @@ impl Checkpoint {
         Ok(())
     }
 
-    /// Writes the checkpoint to `path` (atomically: temporary file, then rename).
+    /// Writes the checkpoint to `path` (atomically: temporary file, then
+    /// rename). A non-finite time or value, or values that are not whole
+    /// nodes of `components`, are refused: a run resumed from it could not go on.
     pub fn write(&self, path: &Path) -> Result<(), CheckpointError> {
         if !self.time.is_finite() {
             return Err(CheckpointError::Format {
@@ -130,6 +132,13 @@ impl Checkpoint {
                 reason: format!("time {} is not finite", self.time),
             });
         }
+        if self.components == 0 || !self.values.len().is_multiple_of(self.components) {
+            return Err(CheckpointError::Format {
+                path: path.into(),
+                reason: format!("{} values are not whole nodes of {} components", self.values.len(), self.components),
+            });
+        }
+        self.check_finite(path)?;
         let header = Header {
             label: self.label.clone(),
             time: self.time,
@@ -190,14 +199,39 @@ impl Checkpoint {
             return Err(bad("checksum mismatch (corrupted file)".into()));
         }
         let values = data.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))).collect();
-        Ok(Self {
+        let cp = Self {
             label: header.label,
             time: header.time,
             step: header.step,
             fingerprint: header.fingerprint,
             components: header.components,
             values,
-        })
+        };
+        if cp.components == 0 || !cp.values.len().is_multiple_of(cp.components) || !cp.time.is_finite() {
+            return Err(bad(format!(
+                "{} values of {} components at time {} do not make a state",
+                cp.values.len(),
+                cp.components,
+                cp.time
+            )));
+        }
+        cp.check_finite(path)?;
+        Ok(cp)
+    }
+
+    fn check_finite(&self, path: &Path) -> Result<(), CheckpointError> {
+        match self.values.iter().position(|v| !v.is_finite()) {
+            Some(i) => Err(CheckpointError::Format {
+                path: path.into(),
+                reason: format!(
+                    "value {i} (node {}, component {}) is {}: a non-finite state cannot be resumed",
+                    i / self.components,
+                    i % self.components,
+                    self.values[i]
+                ),
+            }),
+            None => Ok(()),
+        }
     }
 }
 

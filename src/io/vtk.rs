@@ -7,8 +7,11 @@
 //! `Hexahedron`), ordered so that every sub-cell has the orientation of the
 //! element (positive area or volume on a valid mesh). Nodes on shared faces
 //! are not merged: each element keeps its own nodes, as the DG solution is
-//! discontinuous there. Degree 0 (one node per element) is written as
-//! `Vertex` cells. A cell array `element` gives each sub-cell's element index.
+//! discontinuous there. [`write_vtu`] writes a point set with one node per
+//! element (`n = 1`) as `Vertex` cells; `Dg::write_vtu` writes a degree-0
+//! solution instead as one cell per element on the element's vertices (from
+//! [`crate::mesh::MeshGeometry::corners`]), each corner carrying the element's
+//! value. A cell array `element` gives each sub-cell's element index.
 //!
 //! Written through the [`vtkio`](https://docs.rs/vtkio) crate (binary
 //! base64-encoded arrays, little-endian); VTK file formats: Kitware, *The VTK

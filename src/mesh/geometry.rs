@@ -56,6 +56,10 @@ pub struct MeshGeometry<const D: usize> {
     pub boundary_scale: Vec<f64>,
     /// Coordinates of each boundary-face node.
     pub boundary_x: Vec<[f64; D]>,
+    /// Degree 0 only: the $2^D$ vertices of each element in tensor order
+    /// (element-major), for output of the cells; empty at degree ≥ 1, where
+    /// the nodes include the corners.
+    pub corners: Vec<[f64; D]>,
 }
 
 /// `out = D_dir applied to f` on one element's nodal values.
@@ -237,6 +241,7 @@ impl<const D: usize> MeshGeometry<D> {
             boundary_normal,
             boundary_scale,
             boundary_x,
+            corners: linear.map(|lin| lin.x).unwrap_or_default(),
         })
     }
 

@@ -62,9 +62,27 @@ fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
     hay.windows(needle.len()).position(|w| w == needle)
 }
 
+/// A parser error of mshio as one line: what failed, where (line of the
+/// file), and in which section; a parse that ran out of input is a truncated
+/// file. (mshio's own `Display` appends a hex dump of the rest of the file,
+/// or prints "Unknown error occurred" for an incomplete input.)
+fn describe_parse_error(bytes: &[u8], e: &mshio::MshParserError<&[u8]>) -> String {
+    let trace = e.filtered_backtrace();
+    let Some((rest, kind)) = trace.first() else {
+        return "not a valid MSH 4.1 file: unexpected end of file (truncated?)".into();
+    };
+    let offset = bytes.len().saturating_sub(rest.len());
+    let line = bytes[..offset].iter().filter(|&&b| b == b'\n').count() + 1;
+    let within: Vec<String> =
+        trace[1..].iter().rev().map(|(_, k)| k.context().map_or_else(|| k.to_string(), String::from)).collect();
+    let within = if within.is_empty() { String::new() } else { format!(" (in {})", within.join(" > ")) };
+    let at_end = if rest.is_empty() { " at the end of the file (truncated?)" } else { "" };
+    format!("not a valid MSH 4.1 file: {kind} at line {line}{at_end}{within}")
+}
+
 /// Parses the contents of a Gmsh MSH 4.1 file.
 pub fn read_gmsh_bytes<const D: usize>(bytes: &[u8]) -> Result<UnstructuredMesh<D>, MeshError> {
-    let msh = mshio::parse_msh_bytes(bytes).map_err(|e| file_err(format!("not a valid MSH 4.1 file: {e}")))?;
+    let msh = mshio::parse_msh_bytes(bytes).map_err(|e| file_err(describe_parse_error(bytes, &e)))?;
     let names = physical_names(bytes)?;
     let nodes = msh.data.nodes.as_ref().ok_or_else(|| file_err("no $Nodes section"))?;
     let elements = msh.data.elements.as_ref().ok_or_else(|| file_err("no $Elements section"))?;
@@ -140,6 +158,8 @@ pub fn read_gmsh_bytes<const D: usize>(bytes: &[u8]) -> Result<UnstructuredMesh<
             .ok_or_else(|| file_err(format!("element block {b}, element {e}: node tag {tag} is not in $Nodes")))
     };
     let mut conn = Vec::new();
+    // (block, index in block, Gmsh element tag) of every cell, for messages.
+    let mut origin = Vec::new();
     let mut boundary = Vec::new();
     for (b, block) in elements.element_blocks.iter().enumerate() {
         let dim = block.entity_dim as usize;
@@ -157,6 +177,7 @@ pub fn read_gmsh_bytes<const D: usize>(bytes: &[u8]) -> Result<UnstructuredMesh<
                 for &p in perm {
                     conn.push(vertex(el.nodes[p], b, e)?);
                 }
+                origin.push((b, e, el.element_tag));
             }
         } else if dim + 1 == D {
             if block.element_type != face_type {
@@ -186,7 +207,16 @@ pub fn read_gmsh_bytes<const D: usize>(bytes: &[u8]) -> Result<UnstructuredMesh<
             lo.swap_with_slice(hi); // reverses the last reference direction
         }
     }
-    UnstructuredMesh::from_parts(vertices, conn, &boundary, &[])
+    UnstructuredMesh::from_parts(vertices, conn, &boundary, &[]).map_err(|err| match err {
+        MeshError::InvertedElement { element, .. } if element < origin.len() => {
+            let (b, e, tag) = origin[element];
+            file_err(format!(
+                "element block {b}, element {e} (Gmsh tag {tag}) is tangled or degenerate (its corners are not in a \
+                 valid order): {err}"
+            ))
+        }
+        other => other,
+    })
 }
 
 /// Jacobian of the multilinear map at the reference centre (sign decides the orientation).

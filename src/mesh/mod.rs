@@ -293,6 +293,9 @@ impl<const D: usize> UnstructuredMesh<D> {
                 return Err(MeshError::VertexOutOfRange { element: e, vertex: v, n_vertices: nv });
             }
         }
+        // Before connectivity: a tangled element's faces match nothing and would
+        // otherwise be reported as untagged boundary faces.
+        check_jacobians(&vertices, &elements)?;
         let mut parent: Vec<usize> = (0..nv).collect();
         let mut fixed = vec![false; nv];
         for &(a, b) in periodic {
@@ -379,9 +382,7 @@ impl<const D: usize> UnstructuredMesh<D> {
             links[e * 2 * D + f] = FaceLink::Boundary { index: boundary_faces.len() };
             boundary_faces.push(BoundaryFace { element: e, local: f, tag });
         }
-        let mesh = Self { vertices, elements, fixed, boundary_tags: tag_names, interior_faces, boundary_faces, links };
-        mesh.check_jacobians()?;
-        Ok(mesh)
+        Ok(Self { vertices, elements, fixed, boundary_tags: tag_names, interior_faces, boundary_faces, links })
     }
 
     /// Builds a mesh with connectivity given explicitly (used by structured
@@ -480,39 +481,46 @@ impl<const D: usize> UnstructuredMesh<D> {
 
     /// Jacobian of the multilinear map of element `e` at `xi`.
     pub fn map_jacobian(&self, e: usize, xi: [f64; D]) -> f64 {
-        let mut a = [[0.0; D]; D]; // a[j][n] = d x_n / d xi_j
-        for (c, &v) in self.element_vertices(e).iter().enumerate() {
-            for j in 0..D {
-                let mut w = 1.0;
-                for d in 0..D {
-                    let sgn = if (c >> d) & 1 == 1 { 1.0 } else { -1.0 };
-                    w *= if d == j { 0.5 * sgn } else { 0.5 * (1.0 + sgn * xi[d]) };
-                }
-                for n in 0..D {
-                    a[j][n] += w * self.vertices[v][n];
-                }
-            }
-        }
-        geometry::determinant(&a)
+        element_jacobian(&self.vertices, self.element_vertices(e), xi)
     }
 
-    /// Checks that every element's Jacobian is positive at its corners and
-    /// centre.
-    fn check_jacobians(&self) -> Result<(), MeshError> {
-        for e in 0..self.n_elements() {
-            let mut pts: Vec<[f64; D]> = (0..Self::CORNERS)
-                .map(|c| std::array::from_fn(|d| if (c >> d) & 1 == 1 { 1.0 } else { -1.0 }))
-                .collect();
-            pts.push([0.0; D]);
-            for xi in pts {
-                let j = self.map_jacobian(e, xi);
-                if !(j > 0.0) {
-                    return Err(MeshError::InvertedElement { element: e, jacobian: j, at: xi.to_vec() });
-                }
+    /// Checks that every element's Jacobian is positive at its corners and centre.
+    pub(crate) fn check_jacobians(&self) -> Result<(), MeshError> {
+        check_jacobians(&self.vertices, &self.elements)
+    }
+}
+
+/// Jacobian at `xi` of the multilinear map of the element with vertex indices `ev` (tensor order).
+fn element_jacobian<const D: usize>(vertices: &[[f64; D]], ev: &[usize], xi: [f64; D]) -> f64 {
+    let mut a = [[0.0; D]; D]; // a[j][n] = d x_n / d xi_j
+    for (c, &v) in ev.iter().enumerate() {
+        for j in 0..D {
+            let mut w = 1.0;
+            for d in 0..D {
+                let sgn = if (c >> d) & 1 == 1 { 1.0 } else { -1.0 };
+                w *= if d == j { 0.5 * sgn } else { 0.5 * (1.0 + sgn * xi[d]) };
+            }
+            for n in 0..D {
+                a[j][n] += w * vertices[v][n];
             }
         }
-        Ok(())
     }
+    geometry::determinant(&a)
+}
+
+/// Checks that every element's Jacobian is positive at its corners and centre.
+fn check_jacobians<const D: usize>(vertices: &[[f64; D]], elements: &[usize]) -> Result<(), MeshError> {
+    let nc = 1 << D;
+    for (e, ev) in elements.chunks(nc).enumerate() {
+        let corners = (0..nc).map(|c| std::array::from_fn(|d| if (c >> d) & 1 == 1 { 1.0 } else { -1.0 }));
+        for xi in corners.chain(std::iter::once([0.0; D])) {
+            let j = element_jacobian(vertices, ev, xi);
+            if !(j > 0.0) {
+                return Err(MeshError::InvertedElement { element: e, jacobian: j, at: xi.to_vec() });
+            }
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]
