@@ -28,6 +28,7 @@ fn params() -> TrackerParams<2> {
         t_max: 1e-3,
         domain_lower: [-5e-3, -10e-3],
         domain_upper: [12e-3, 10e-3],
+        max_travel: f64::INFINITY,
         trajectories: None,
     }
 }

@@ -4,22 +4,27 @@
 //! deposition, cold spray): the gas flow out of a nozzle, the flight of
 //! particles through it and their impact on a substrate.
 //!
-//! The modules follow the data flow (each imports only those above it):
+//! The modules roughly follow the data flow (`docs/architecture.md` lists
+//! where an import still runs upwards):
 //!
 //! | module | holds |
 //! |---|---|
-//! | [`real`], [`error`] | the [`Real`] scalar trait (f64, f32, dual numbers), error types |
+//! | [`real`], [`error`] | the [`Real`] scalar trait (f64, f32, dual numbers), the umbrella [`Error`] |
 //! | [`quadrature`], [`basis`] | Gauss–Legendre / Gauss–Lobatto rules, Lagrange and Legendre bases, tensor indexing |
-//! | [`mesh`] | Cartesian and unstructured quad/hex meshes, Gmsh input, geometric factors |
-//! | [`gas`] | viscosity laws (constant, Sutherland, Keyes, power law), mean free path, particle Kn/Re/M |
-//! | [`equations`] | conservation laws: linear advection, Burgers |
-//! | [`riemann`] | numerical fluxes |
-//! | [`dg`] | the DGSEM semidiscretisation, boundary conditions, analysis |
-//! | [`ode`] | explicit Runge–Kutta, Adams–Bashforth–Moulton, exponential ETD2, batches, events, stability |
-//! | [`materials`] | equations of state, Johnson–Cook and JH-2 strength and damage, material-point update, cards |
-//! | [`particles`] | drag laws (Stokes, Schiller–Naumann, Cunningham, Epstein, Henderson, Loth), heat transfer |
-//! | [`verify`] | manufactured solutions with AD sources, convergence studies |
-//! | [`io`] | VTK XML output for ParaView (feature `vtk`) |
+//! | [`mesh`] | Cartesian and unstructured quad/hex meshes, Gmsh MSH 4.1 input, refinement, perturbation, geometric factors |
+//! | [`gas`] | ideal-gas thermodynamics (isentropic and normal-shock relations), viscosity laws (constant, Sutherland, Keyes, power law), mean free path, particle Kn/Re/M, conductivity |
+//! | [`equations`] | conservation laws: linear advection, Burgers, compressible Euler (1-D/2-D/3-D) with wave-speed estimates |
+//! | [`riemann`] | numerical fluxes (central, Rusanov, upwind, LLF, HLL, HLLE, HLLC, Roe, exact Godunov, entropy-conservative) and the exact Riemann solver |
+//! | [`dg`] | DGSEM of degree 0–15: weak and flux-differencing volume terms, boundary conditions, sources, CFL step, error norms, sampling of solutions anywhere ([`dg::Sampler`]), VTK output, fingerprints |
+//! | [`ode`] | explicit Runge–Kutta (tableaux, low-storage, embedded pairs), Adams–Bashforth–Moulton, exponential ETD2, batches, events, stability intervals |
+//! | [`materials`] | equations of state, Johnson–Cook and JH-2 strength and damage, the material-point update, flyer-plate Hugoniots, cards |
+//! | [`particles`] | drag laws (Stokes, Schiller–Naumann, Cunningham, Epstein, Henderson, Loth), heat transfer, flow fields (analytic, nozzle and jet, Euler DG solutions), the Lagrangian tracker (walls, impacts, statistics, trajectories) |
+//! | [`verify`] | manufactured solutions with AD sources, exact solutions, convergence fits, the study drivers |
+//! | [`io`] | verified atomic checkpoints, VTK XML output for ParaView (feature `vtk`) |
+//!
+//! Every public constructor and model entry checks its input: a non-finite,
+//! negative or out-of-range value is an error naming the parameter and its
+//! allowed range, and slices handed between parts are checked for size.
 //!
 //! All quantities are SI. See `docs/architecture.md` and `docs/theory/` in the
 //! repository for the equations and references behind every method.

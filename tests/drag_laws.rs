@@ -1,6 +1,7 @@
 //! Drag and heat-transfer laws (issue #6, item 2): reference values of
-//! `shared/reference/physics-models.md` §2 ([C] anchors of the stated
-//! formulas), limits and properties.
+//! `docs/reference-values.md` (mean free path and Cunningham correction,
+//! Henderson and Loth drag anchors, particle heat transfer: [C] anchors of the
+//! stated formulas), limits and properties.
 
 use kinspray::gas::{Keyes, R_AIR, ViscosityLaw, mean_free_path};
 use kinspray::particles::drag::{
@@ -16,7 +17,7 @@ fn at(re: f64, m: f64) -> DragInput<f64> {
 
 #[test]
 fn henderson_matches_the_reference_anchors() {
-    // physics-models.md §2.2, Tw/T = 1, gamma = 1.4, original blend [C].
+    // docs/reference-values.md (Henderson drag anchors), Tw/T = 1, gamma = 1.4, original blend [C].
     for (re, m, cd) in [
         (0.1, 0.1, 46.271),
         (1.0, 0.5, 10.100),
@@ -39,7 +40,7 @@ fn henderson_matches_the_reference_anchors() {
 
 #[test]
 fn loth_matches_the_reference_anchors() {
-    // physics-models.md §2.3 [C], away from the branch switches.
+    // docs/reference-values.md (Loth drag anchors) [C], away from the branch switches.
     for (re, m, cd) in [
         (1.0, 0.5, 8.593),
         (1.0, 1.5, 3.326),
@@ -56,7 +57,7 @@ fn loth_matches_the_reference_anchors() {
 
 #[test]
 fn cunningham_table_at_the_chamber_pressure() {
-    // physics-models.md §2.1 [C]: 1.33 mbar, 300 K, Keyes viscosity.
+    // docs/reference-values.md (mean free path and Cunningham correction) [C]: 1.33 mbar, 300 K, Keyes viscosity.
     let lam: f64 = mean_free_path(Keyes::AIR.viscosity(300.0f64).unwrap(), 133.3, R_AIR, 300.0).unwrap();
     for (d_um, kn, davies, allen) in
         [(0.1, 511.0, 1694.0, 1738.0), (0.5, 102.0, 339.0, 348.0), (1.0, 51.0, 170.0, 174.0), (2.0, 26.0, 85.0, 87.0)]

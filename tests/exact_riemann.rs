@@ -1,7 +1,7 @@
 //! The exact Riemann solver (issue #3, item 4) against Toro's published star
 //! states (Toro 2009, *Riemann Solvers and Numerical Methods for Fluid
 //! Dynamics*, 3rd ed., Table 4.3: tests 1–5, gamma = 1.4) and the `[calc]`
-//! anchors of `shared/reference/gas-dynamics.md` §3 (Sod, Lax, Leblanc).
+//! anchors of `docs/reference-values.md` (Shock-tube anchors) (Sod, Lax, Leblanc).
 
 use kinspray::riemann::{ExactRiemannSolver, RiemannError, RiemannState, Wave};
 
@@ -36,7 +36,7 @@ fn star_states_match_toro_table_4_3() {
 
 #[test]
 fn sod_lax_leblanc_and_the_wave_structure() {
-    // gas-dynamics.md §3 [calc]: Sod shock 1.75216, rarefaction head -1.18322, tail -0.07027.
+    // docs/reference-values.md (shock-tube anchors) [C]: Sod shock 1.75216, rarefaction head -1.18322, tail -0.07027.
     let sod = ExactRiemannSolver::new(1.4).solve(s(1.0, 0.0, 1.0), s(0.125, 0.0, 0.1)).unwrap();
     let st = sod.star.unwrap();
     assert_eq!((st.left_wave, st.right_wave), (Wave::Rarefaction, Wave::Shock));

@@ -113,7 +113,7 @@ fn uniaxial_strain_path_reproduces_the_hel() {
 }
 
 /// Symmetric flyer-plate impacts, P = rho0 (c0 + s v/2) v/2: the table of
-/// `shared/reference/physics-models.md` §6.5 [C] (Cu: 8930, 3940, 1.489;
+/// `docs/reference-values.md` (Material cards and flyer-plate Hugoniot) [C] (Cu: 8930, 3940, 1.489;
 /// 4340: 7850, 4578, 1.33).
 #[test]
 fn flyer_plate_pressures_match_the_reference_table() {

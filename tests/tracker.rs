@@ -25,6 +25,7 @@ fn params<const D: usize>(t_max: f64, lower: [f64; D], upper: [f64; D]) -> Track
         t_max,
         domain_lower: lower,
         domain_upper: upper,
+        max_travel: f64::INFINITY,
     }
 }
 

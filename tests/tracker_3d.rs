@@ -25,6 +25,7 @@ fn params<const D: usize>(t_max: f64, half: f64) -> TrackerParams<D> {
         t_max,
         domain_lower: [-half; D],
         domain_upper: [half; D],
+        max_travel: f64::INFINITY,
         trajectories: None,
     }
 }

@@ -48,6 +48,7 @@ fn impacts_through_a_dg_field_match_the_analytic_field() {
         t_max: 1.0,
         domain_lower: [-0.02, -0.02],
         domain_upper: [0.1, 0.06],
+        max_travel: f64::INFINITY,
     };
     let starts: Vec<ParticleStart<2>> = [0.0, 0.005, 0.01]
         .iter()

@@ -70,7 +70,14 @@ fn state<const D: usize, const NV: usize>(law: &Euler<D>, x: &[f64; D]) -> [f64;
     })
 }
 
-fn check<const D: usize, const NV: usize>(mesh: &UnstructuredMesh<D>, degree: usize, name: &str) -> Grid
+type EulerDg<const D: usize, const NV: usize> = Dg<D, NV, Euler<D>, Hllc, WeakForm>;
+
+/// An Euler solution of `degree` on `mesh` with its pressure, written to `name` and read back.
+fn write_and_read<const D: usize, const NV: usize>(
+    mesh: &UnstructuredMesh<D>,
+    degree: usize,
+    name: &str,
+) -> (EulerDg<D, NV>, Vec<[f64; NV]>, Vec<f64>, Grid)
 where
     Euler<D>: ConservationLaw<D, NV>,
 {
@@ -82,6 +89,15 @@ where
     let path = scratch(name);
     dg.write_vtu(&path, &u, &[PointField { name: "pressure", components: 1, values: &p }]).unwrap();
     let g = read(&path);
+    (dg, u, p, g)
+}
+
+fn check<const D: usize, const NV: usize>(mesh: &UnstructuredMesh<D>, degree: usize, name: &str) -> Grid
+where
+    Euler<D>: ConservationLaw<D, NV>,
+{
+    let law = Euler::<D>::new(IdealGas::AIR);
+    let (dg, u, p, g) = write_and_read::<D, NV>(mesh, degree, name);
     // Points: every node, z padded with zeros; arrays: every conserved variable and the extra field, exactly.
     assert_eq!(g.points.len(), 3 * dg.n_nodes());
     for (i, x) in dg.node_coordinates().iter().enumerate() {
@@ -164,14 +180,7 @@ fn degree_zero_writes_one_cell_per_element() {
     where
         Euler<D>: ConservationLaw<D, NV>,
     {
-        let law = Euler::<D>::new(IdealGas::AIR);
-        let params = DgParams { degree: 0, ..Default::default() };
-        let dg = Dg::new(mesh, law, Hllc::default(), WeakForm, BoundaryConditions::new(), params).unwrap();
-        let u = dg.project(|x| state::<D, NV>(&law, x));
-        let p: Vec<f64> = u.iter().map(|s| law.pressure(s)).collect();
-        let path = scratch(name);
-        dg.write_vtu(&path, &u, &[PointField { name: "pressure", components: 1, values: &p }]).unwrap();
-        let g = read(&path);
+        let (dg, u, p, g) = write_and_read::<D, NV>(mesh, 0, name);
         let m = 1 << D;
         assert_eq!(g.types, vec![kind; mesh.n_elements()]);
         assert_eq!(g.points.len(), 3 * m * mesh.n_elements());

@@ -26,6 +26,7 @@ use thiserror::Error;
 
 /// Errors building quadrature rules and bases.
 #[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum BasisError {
     /// A rule was asked for fewer points than it has.
     #[error("{rule} rule needs at least {min} points, asked for {n}")]

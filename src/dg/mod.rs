@@ -50,6 +50,7 @@ pub const MAX_DEGREE: usize = 15;
 
 /// Errors of the DG solver.
 #[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum DgError {
     /// A configuration value is out of range.
     #[error("invalid DG setting `{field}`: {reason}")]

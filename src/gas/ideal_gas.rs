@@ -23,6 +23,7 @@ use thiserror::Error;
 
 /// An invalid gas model or thermodynamic state.
 #[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum GasError {
     /// An invalid model parameter.
     #[error("invalid ideal-gas parameter `{field}` = {value}: {reason}")]

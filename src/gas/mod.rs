@@ -90,7 +90,7 @@ mod tests {
 
     #[test]
     fn mean_free_path_at_the_chamber_pressure() {
-        // physics-models.md §2.1 [C]: 1.33 mbar, 300 K: 51.1 um with Keyes, 50.9 um with Sutherland;
+        // docs/reference-values.md (mean free path and Cunningham correction) [C]: 1.33 mbar, 300 K: 51.1 um with Keyes, 50.9 um with Sutherland;
         // 101.325 kPa, 296 K: 0.066 um.
         let k = Keyes::AIR.viscosity(300.0f64).unwrap();
         let s = Sutherland::AIR.viscosity(300.0f64).unwrap();

@@ -37,6 +37,19 @@ fn check_temperature<T: Real>(t: T) -> Result<(), GasError> {
     }
 }
 
+/// The law's value, or an error where a finite temperature overflows it.
+fn finite_viscosity<T: Real>(mu: T, t: T) -> Result<T, GasError> {
+    if mu.is_finite() && mu.value() > 0.0 {
+        Ok(mu)
+    } else {
+        Err(GasError::InvalidState {
+            quantity: "temperature (K)",
+            value: t.value(),
+            reason: "outside the range where the law gives a finite viscosity",
+        })
+    }
+}
+
 /// Constant viscosity (Pa s, positive).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ConstantViscosity(pub f64);
@@ -67,7 +80,7 @@ pub struct Sutherland {
 
 impl Sutherland {
     /// Air: $C_1 = 1.458\times10^{-6}$, $S = 110.4$ K (equivalently 1.716e-5 Pa s at
-    /// 273.15 K; White, *Viscous Fluid Flow*, Table 1-2; physics-models.md §1.2 \[V\]).
+    /// 273.15 K; White, *Viscous Fluid Flow*, Table 1-2; `docs/reference-values.md` (viscosity of air) \[V\]).
     pub const AIR: Self = Self { c1: 1.458e-6, s: 110.4, low_temperature_correction: false };
     /// Nitrogen: $\mu_{ref} = 1.663\times10^{-5}$ Pa s at 273.15 K, $S = 106.7$ K \[V\];
     /// $C_1 = \mu_{ref}(T_{ref} + S)/T_{ref}^{3/2}$.
@@ -90,7 +103,7 @@ impl ViscosityLaw for Sutherland {
         if self.low_temperature_correction && t.value() <= 110.4 {
             return Ok(T::c(6.93873e-8) * t.max(T::c(40.0)));
         }
-        Ok(T::c(self.c1) * t.powf(1.5) / (t + T::c(self.s)))
+        finite_viscosity(T::c(self.c1) * t.powf(1.5) / (t + T::c(self.s)), t)
     }
 }
 
@@ -128,7 +141,7 @@ impl ViscosityLaw for Keyes {
         self.validate()?;
         check_temperature(t)?;
         let ten = (T::c(-self.a1 * std::f64::consts::LN_10) / t).exp();
-        Ok(T::c(self.a0) * t.sqrt() / (T::one() + T::c(self.a) / t * ten))
+        finite_viscosity(T::c(self.a0) * t.sqrt() / (T::one() + T::c(self.a) / t * ten), t)
     }
 }
 
@@ -156,7 +169,7 @@ impl ViscosityLaw for PowerLaw {
     fn viscosity<T: Real>(&self, t: T) -> Result<T, GasError> {
         self.validate()?;
         check_temperature(t)?;
-        Ok(T::c(self.mu_ref) * (t / T::c(self.t_ref)).powf(self.omega))
+        finite_viscosity(T::c(self.mu_ref) * (t / T::c(self.t_ref)).powf(self.omega), t)
     }
 }
 

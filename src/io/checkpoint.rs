@@ -29,6 +29,7 @@ const VERSION: u32 = 1;
 
 /// Errors reading or writing checkpoints.
 #[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum CheckpointError {
     /// The file could not be read or written.
     #[error("{path}: {reason}")]

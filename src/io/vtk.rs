@@ -27,6 +27,7 @@ use vtkio::model::{
 
 /// Errors of the VTK writers.
 #[derive(Debug, Error)]
+#[non_exhaustive]
 pub enum VtkError {
     /// An argument is inconsistent (wrong length, empty name, ...).
     #[error("invalid VTK output `{field}`: {reason}")]

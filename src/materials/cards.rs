@@ -1,6 +1,6 @@
 //! Material cards: the five materials of the aerosol-deposition study
 //! (R. Saunders et al., J. Therm. Spray Technol. 2021), every parameter with
-//! its source and provenance tag as in `shared/reference/physics-models.md`:
+//! its source and provenance tag as in `docs/reference-values.md` (Material cards and flyer-plate Hugoniot):
 //! **\[V\]** read in a public (secondary) source, **\[R\]** recalled from the
 //! primary literature and not checked here, **\[C\]** computed.
 //!

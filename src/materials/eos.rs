@@ -48,6 +48,20 @@ fn out_of_domain(name: &str, reason: String, rho: f64, e: f64) -> MaterialError 
     MaterialError::OutOfDomain { material: name.into(), reason, density: rho, energy: e }
 }
 
+/// The pressure, or an error where finite inputs overflow the model.
+fn finite_pressure<T: Real>(name: &str, p: T, rho: T, e: T) -> Result<T, MaterialError> {
+    if p.is_finite() {
+        Ok(p)
+    } else {
+        Err(out_of_domain(
+            name,
+            "the pressure overflows (state far outside the model's range)".into(),
+            rho.value(),
+            e.value(),
+        ))
+    }
+}
+
 fn check_rho<T: Real>(name: &str, rho: T, e: T) -> Result<(), MaterialError> {
     if !(rho.value() > 0.0 && rho.is_finite()) {
         return Err(out_of_domain(name, "density must be positive and finite".into(), rho.value(), e.value()));
@@ -98,7 +112,7 @@ impl EquationOfState for IdealGasEos {
         self.validate()?;
         check_rho(self.name(), rho, e)?;
         check_energy_non_negative(self.name(), rho, e)?;
-        Ok(T::c(self.gamma - 1.0) * rho * e)
+        finite_pressure(self.name(), T::c(self.gamma - 1.0) * rho * e, rho, e)
     }
     fn temperature(&self, rho: f64, e: f64) -> Result<Option<f64>, MaterialError> {
         self.pressure(rho, e)?;
@@ -147,7 +161,7 @@ impl EquationOfState for StiffenedGas {
                 e.value(),
             ));
         }
-        Ok(T::c(self.gamma - 1.0) * rho * e - T::c(self.gamma * self.p_inf))
+        finite_pressure(&self.name, T::c(self.gamma - 1.0) * rho * e - T::c(self.gamma * self.p_inf), rho, e)
     }
 }
 
@@ -215,7 +229,7 @@ impl EquationOfState for MieGruneisen {
         let k = T::c(self.rho0 * self.c0 * self.c0);
         let thermal = T::c(self.gamma0 * self.rho0) * e;
         if mu.value() <= 0.0 {
-            return Ok(k * mu + thermal);
+            return finite_pressure(&self.name, k * mu + thermal, rho, e);
         }
         if self.s > 1.0 && mu.value() >= 0.95 / (self.s - 1.0) {
             return Err(out_of_domain(
@@ -236,7 +250,7 @@ impl EquationOfState for MieGruneisen {
         }
         let den = T::one() - T::c(self.s - 1.0) * mu;
         let p_h = k * mu * (T::one() + mu) / (den * den);
-        Ok(p_h * (T::one() - T::c(0.5 * self.gamma0) * eta) + thermal)
+        finite_pressure(&self.name, p_h * (T::one() - T::c(0.5 * self.gamma0) * eta) + thermal, rho, e)
     }
     fn temperature(&self, rho: f64, e: f64) -> Result<Option<f64>, MaterialError> {
         self.pressure(rho, e)?;
@@ -279,11 +293,12 @@ impl EquationOfState for Jh2Polynomial {
         self.validate()?;
         check_rho(&self.name, rho, e)?;
         let mu = rho / T::c(self.rho0) - T::one();
-        Ok(if mu.value() > 0.0 {
+        let p = if mu.value() > 0.0 {
             mu * (T::c(self.k1) + mu * (T::c(self.k2) + mu * T::c(self.k3)))
         } else {
             T::c(self.k1) * mu
-        })
+        };
+        finite_pressure(&self.name, p, rho, e)
     }
 }
 

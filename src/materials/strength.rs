@@ -20,6 +20,13 @@ pub struct StrengthInput<T> {
     pub damage: T,
 }
 
+/// A stress or strain the model computed, or an error where finite inputs
+/// overflow it.
+fn finite_result<T: Real>(material: &str, quantity: &'static str, v: T) -> Result<T, MaterialError> {
+    input(material, quantity, v.value(), v.is_finite(), "finite (the state overflows the model)")?;
+    Ok(v)
+}
+
 impl<T: Real> StrengthInput<T> {
     /// Checks the state for `material`: plastic strain and strain rate
     /// non-negative and finite, temperature positive and finite, pressure
@@ -196,7 +203,7 @@ impl StrengthModel for JohnsonCook {
         let rate = T::one() + T::c(self.c) * self.log_rate(s.strain_rate);
         let ts = self.homologous(s.temperature);
         let thermal = T::one() - if ts.value() > 0.0 { ts.powf(self.m) } else { T::zero() };
-        Ok(hard * rate * thermal)
+        finite_result(&self.name, "flow stress (Pa)", hard * rate * thermal)
     }
     fn failure_strain<T: Real>(&self, s: &StrengthInput<T>, triax: T) -> Result<Option<T>, MaterialError> {
         self.validate()?;
@@ -206,7 +213,7 @@ impl StrengthModel for JohnsonCook {
         let ef = (T::c(d.d1) + T::c(d.d2) * (T::c(d.d3) * triax).exp())
             * (T::one() + T::c(d.d4) * self.log_rate(s.strain_rate))
             * (T::one() + T::c(d.d5) * self.homologous(s.temperature));
-        Ok(Some(ef.max(T::c(1e-6))))
+        finite_result(&self.name, "failure strain", ef.max(T::c(1e-6))).map(Some)
     }
     fn min_pressure(&self, d: f64) -> f64 {
         if d >= 1.0 { 0.0 } else { f64::NEG_INFINITY }
@@ -324,14 +331,14 @@ impl StrengthModel for JohnsonHolmquist2 {
         let d = s.damage;
         let si = self.intact(ps, s.strain_rate);
         let sf = self.fractured(ps, s.strain_rate);
-        Ok(((si - d * (si - sf)) * T::c(self.sigma_hel())).max(T::zero()))
+        finite_result(&self.name, "flow stress (Pa)", ((si - d * (si - sf)) * T::c(self.sigma_hel())).max(T::zero()))
     }
     fn failure_strain<T: Real>(&self, s: &StrengthInput<T>, _triax: T) -> Result<Option<T>, MaterialError> {
         self.validate()?;
         s.check(&self.name)?;
         let x = s.pressure / T::c(self.p_hel) + T::c(self.tensile_strength / self.p_hel);
         let ef = if x.value() > 0.0 { T::c(self.d1) * x.powf(self.d2) } else { T::zero() };
-        Ok(Some(ef.max(T::c(self.eps_f_min.max(1e-12)))))
+        finite_result(&self.name, "failure strain", ef.max(T::c(self.eps_f_min.max(1e-12)))).map(Some)
     }
     fn min_pressure(&self, d: f64) -> f64 {
         -self.tensile_strength * (1.0 - d.clamp(0.0, 1.0))

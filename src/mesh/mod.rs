@@ -34,6 +34,7 @@ use thiserror::Error;
 
 /// Errors building or reading a mesh.
 #[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum MeshError {
     /// A parameter of a mesh builder is out of range.
     #[error("invalid mesh parameter `{field}`: {reason}")]

@@ -404,6 +404,12 @@ fn attempt<S: OdeSystem>(
     let t = *v.t;
     let dir = (t_end - t).signum();
     let mut h = *v.h * dir;
+    if matches!(m.p.control, StepControl::Adaptive { .. }) {
+        let cap = sys.max_step(t, v.y);
+        if h.abs() > cap {
+            h = cap * dir;
+        }
+    }
     // Hit t_end exactly, and never leave a sliver below 1e-3 h for the next step.
     let clipped = (t + h - t_end) * dir > -1e-3 * h.abs();
     if clipped {

@@ -29,6 +29,10 @@ pub trait BatchSystem: Sync {
     fn accept_event(&self, _i: usize, _k: usize, _t: f64, _y: &[f64]) -> bool {
         true
     }
+    /// The largest step of system `i` from `(t, y)` (see [`OdeSystem::max_step`]; default none).
+    fn max_step(&self, _i: usize, _t: f64, _y: &[f64]) -> f64 {
+        f64::INFINITY
+    }
 }
 
 /// How one system of a batch ended.
@@ -67,6 +71,9 @@ impl<B: BatchSystem> OdeSystem for One<'_, B> {
     type Error = BatchRhsError;
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error> {
         self.sys.rhs(self.i, t, y, dy).map_err(|message| BatchRhsError { system: self.i, time: t, message })
+    }
+    fn max_step(&self, t: f64, y: &[f64]) -> f64 {
+        self.sys.max_step(self.i, t, y)
     }
 }
 

@@ -54,6 +54,14 @@ pub trait OdeSystem {
     type Error: std::error::Error + Send + Sync + 'static;
     /// Evaluates $\mathbf f(t, \mathbf y)$ into `dy`.
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error>;
+    /// The largest step (s) the system allows from `(t, y)` (default: no
+    /// limit). The adaptive Adams integrator caps its steps by it, so that a
+    /// system can keep steps from jumping over features that a region of
+    /// exactly zero error estimate would let them skip (the particle tracker
+    /// limits the distance travelled per step).
+    fn max_step(&self, _t: f64, _y: &[f64]) -> f64 {
+        f64::INFINITY
+    }
 }
 
 /// An [`OdeSystem`] from a closure that cannot fail.

@@ -46,6 +46,7 @@ impl<T: Real> RiemannState<T> {
 
 /// Errors of the exact Riemann solver.
 #[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum RiemannError {
     /// Invalid input.
     #[error("invalid {side} Riemann state: {quantity} = {value:e} ({reason})")]

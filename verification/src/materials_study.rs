@@ -108,6 +108,24 @@ pub fn materials_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
             }
         }
     }
+    // The EOS on its own Hugoniot.
+    md.push_str("\n## Mie–Grüneisen EOS on its own Hugoniot\n\nAt the Hugoniot state of each card's linear Us–up line (ρ_H = ρ0 Us/(Us − up), e_H = up²/2 from rest, p_H = ρ0 Us up), the EOS pressure p(ρ_H, e_H) against p_H, up to the card's limit (95 % of the singular compression μ = 1/(s − 1)). Before 0.2 the EOS used the factor (1 − Γ0μ/2) instead of (1 − Γ0μ/(2(1 + μ))) and was 0.4 % low at 500 m/s, 12 % at 4000 m/s.\n\n| material | up (m/s) | p_H (GPa) | p_EOS (GPa) | relative difference |\n|---|---:|---:|---:|---:|\n");
+    for m in &metals {
+        let e = &m.eos;
+        let mu = 0.95 / (e.s - 1.0);
+        let eta = mu / (1.0 + mu);
+        let up_max = eta * e.c0 / (1.0 - e.s * eta);
+        let mut ups: Vec<f64> = [250.0, 500.0, 1000.0, 2000.0, 4000.0].into_iter().filter(|u| *u < up_max).collect();
+        ups.push(0.999 * up_max);
+        for up in ups {
+            let us = e.c0 + e.s * up;
+            let (rho, energy, p_h) = (e.rho0 * us / (us - up), 0.5 * up * up, e.rho0 * us * up);
+            let p = e.pressure(rho, energy).expect("inside the card's range");
+            let _ =
+                writeln!(md, "| {} | {up:.0} | {:.4} | {:.4} | {:.1e} |", e.name, p_h / 1e9, p / 1e9, p / p_h - 1.0);
+            rows.push(json!({"kind": "eos-hugoniot", "material": e.name, "particle_velocity": up, "hugoniot_pressure": p_h, "eos_pressure": p}));
+        }
+    }
     // Johnson-Cook.
     md.push_str("\n## Johnson–Cook flow stress (MPa) at ε_p = 0.1\n\n| material | T (K) | 1e-3 /s | 1 /s | 1e3 /s | 1e6 /s | 1e9 /s |\n|---|---:|---:|---:|---:|---:|---:|\n");
     for m in &metals {

@@ -79,14 +79,18 @@ pub fn nozzle_run<V: ViscosityLaw>(viscosity: V, drag: DragModel, d: f64, n: usi
 }
 
 fn run_through<F: FlowField<2>>(field: &F, walls: &[Wall], drag: DragModel, d: f64, n: usize) -> NozzleRun {
-    let points = inject_on_segment([-4.8e-3, 0.0], [-4.8e-3, 2.4e-3], n, 10.min(n), 2021);
+    // As in the AD study: 10.6 mm ahead of the throat, in the channel; the first
+    // ten evenly spaced from the axis to 25 um off the wall, the rest random.
+    let points = inject_on_segment([-10.6e-3, 0.0], [-10.6e-3, 2.45e-3], n, 10.min(n), 2021);
     let starts = at_gas_state(field, &points).expect("injection inside the nozzle");
     let params = TrackerParams {
         drag,
         integrator: adaptive(1e-6),
         t_max: 1e-3,
-        domain_lower: [-5e-3, -10e-3],
+        domain_lower: [-12e-3, -10e-3],
         domain_upper: [12e-3, 10e-3],
+        // Half the throat half-height: no step jumps over the turn into the constriction.
+        max_travel: 0.1e-3,
         ..Default::default()
     };
     let t0 = Instant::now();
@@ -137,6 +141,7 @@ pub fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
             t_max: 1.0,
             domain_lower: [-1.0, -1.0],
             domain_upper: [1.0, 1.0],
+            max_travel: f64::INFINITY,
         };
         let r = track(
             &field,
@@ -188,6 +193,7 @@ pub fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
             t_max: 40.0 / strain,
             domain_lower: [-100.0, -1.0],
             domain_upper: [100.0, 1.0],
+            max_travel: f64::INFINITY,
         };
         let r = track(&sf, &plate, ParticleProps { diameter: d, density: 2500.0 }, &starts, params).expect("tracking");
         let frac = r.outcomes.iter().filter(|o| matches!(o, Outcome::Hit { .. })).count() as f64 / 64.0;
@@ -205,7 +211,7 @@ pub fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
     });
     md.push_str("\n![efficiency](particles-analytic-efficiency.svg)\n");
     // (c) Drag and viscosity law in the nozzle-and-jet field.
-    md.push_str("\n## Drag law and viscosity law in the nozzle-and-jet field\n\nThe AD slit nozzle (660 mbar, 293 K, throat 0.41 mm, 1.33 mbar chamber) with the model jet (15° half-angle, isentropic expansion to the back pressure), alumina particles (3950 kg/m^3) injected at the nozzle inlet (10 evenly spaced, then seeded random), the nozzle walls, the substrate face 10 mm downstream (with its side faces and the backplate) as surfaces. Mean normal impact velocity (m/s) on the substrate face over the particles that reach it, of 256 per size; the model jet has no bow shock, so these are upper estimates.\n\n| d (um) | Henderson/Keyes | Loth/Keyes | Loth/Sutherland | Cunningham/Keyes | Epstein/Keyes |\n|---:|---:|---:|---:|---:|---:|\n");
+    md.push_str("\n## Drag law and viscosity law in the nozzle-and-jet field\n\nThe AD slit nozzle (660 mbar, 293 K, throat 0.41 mm, 1.33 mbar chamber) with the model jet (15° half-angle, isentropic expansion to the back pressure), alumina particles (3950 kg/m^3) injected across the channel 10.6 mm ahead of the throat at the gas velocity (10 evenly spaced from the axis to 25 um off the wall, then seeded random), the nozzle walls, the substrate face 10 mm downstream (with its side faces and the backplate) as surfaces. Mean normal impact velocity (m/s) on the substrate face over the particles that reach it, of 256 per size; the model jet has no bow shock, so these are upper estimates.\n\n| d (um) | Henderson/Keyes | Loth/Keyes | Loth/Sutherland | Cunningham/Keyes | Epstein/Keyes |\n|---:|---:|---:|---:|---:|---:|\n");
     let mut series: Vec<(String, Vec<(f64, f64)>)> =
         ["Henderson/Keyes", "Loth/Keyes", "Loth/Sutherland", "Cunningham/Keyes", "Epstein/Keyes"]
             .iter()

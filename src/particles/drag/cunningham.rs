@@ -1,7 +1,7 @@
 //! Stokes drag with the Cunningham slip correction,
 //! $f = 1/C_c$, $C_c = 1 + Kn_2\,[A_1 + A_2 e^{-A_3/Kn_2}]$, $Kn_2 = 2\lambda/d$.
 
-use super::{DragInput, DragLaw, LawError, check_parameter};
+use super::{DragInput, DragLaw, LawError, check_parameter, finite_positive};
 use crate::real::Real;
 
 /// Cunningham constants $A_1, A_2, A_3$.
@@ -47,6 +47,6 @@ impl DragLaw for StokesCunningham {
         for (field, v) in [("a1", c.a1), ("a2", c.a2), ("a3", c.a3)] {
             check_parameter(self.name(), field, v, v >= 0.0 && v.is_finite(), ">= 0 and finite")?;
         }
-        Ok(T::one() / self.correction(s.kn))
+        finite_positive(self.name(), s, T::one() / self.correction(s.kn))
     }
 }

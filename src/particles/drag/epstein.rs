@@ -3,7 +3,7 @@
 //! reflection (P. S. Epstein, Phys. Rev. 23 (1924) 710). With
 //! $\lambda = (\mu/p)\sqrt{\pi R T/2}$ this is $f = 2\delta/(9\,Kn)$.
 
-use super::{DragInput, DragLaw, LawError, check_input, check_parameter};
+use super::{DragInput, DragLaw, LawError, check_input, check_parameter, finite_positive};
 use crate::real::Real;
 
 /// Epstein drag with accommodation factor $\delta$.
@@ -34,6 +34,6 @@ impl DragLaw for Epstein {
             "[1, 1 + pi/8]",
         )?;
         check_input(self.name(), "Kn", s.kn.value(), s.kn.value() > 0.0, "> 0 (free-molecular law)")?;
-        Ok(T::c(2.0 * self.delta / 9.0) / s.kn)
+        finite_positive(self.name(), s, T::c(2.0 * self.delta / 9.0) / s.kn)
     }
 }

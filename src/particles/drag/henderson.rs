@@ -3,10 +3,10 @@
 //! original blend between $M = 1$ and $1.75$:
 //! $C_D(M) = C_D^{sub}(1, Re) + \tfrac43(M - 1)\,[C_D^{sup}(1.75, Re) - C_D^{sub}(1, Re)]$.
 //! $S = M\sqrt{\gamma/2}$, $T_w/T$ the sphere-to-gas temperature ratio.
-//! Formulas as in `shared/reference/physics-models.md` §2.2 (with the typos of one
+//! Formulas as in `docs/reference-values.md` (Henderson drag anchors) (with the typos of one
 //! public copy avoided: 1.53, 0.03, $M^8$).
 
-use super::{DragInput, DragLaw, LawError, check_input};
+use super::{DragInput, DragLaw, LawError, check_input, finite_positive};
 use crate::real::Real;
 
 /// Henderson's drag law.
@@ -49,7 +49,7 @@ impl DragLaw for Henderson {
         if m.value() > 1.0 {
             check_input(self.name(), "Re", re.value(), re.value() > 0.0, "> 0 in the supersonic branches")?;
         }
-        Ok(if m.value() <= 1.0 {
+        let f = if m.value() <= 1.0 {
             sub_f(re, m, mr, g, tw)
         } else if m.value() >= 1.75 {
             sup_cd(re, m, g, tw) * re / T::c(24.0)
@@ -59,6 +59,7 @@ impl DragLaw for Henderson {
             let f1 = sub_f(re, m1, m1 / re, g, tw);
             let c2 = sup_cd(re, m2, g, tw) * re / T::c(24.0);
             f1 + T::c(4.0 / 3.0) * (m - T::one()) * (c2 - f1)
-        })
+        };
+        finite_positive(self.name(), s, f)
     }
 }

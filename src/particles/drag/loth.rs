@@ -6,7 +6,7 @@
 //! (Clift–Gauvin), as in Loth (2008) with Harrison's errata (restated in
 //! `docs/theory/particles.md`).
 
-use super::{DragInput, DragLaw, LawError};
+use super::{DragInput, DragLaw, LawError, finite_positive};
 use crate::real::Real;
 
 /// Loth's drag law.
@@ -44,7 +44,7 @@ impl DragLaw for Loth {
             } else {
                 T::zero()
             };
-            Ok((stokes_re * fkn + fm_part) / (T::one() + m4))
+            finite_positive(self.name(), st, (stokes_re * fkn + fm_part) / (T::one() + m4))
         } else {
             let cm = if m.value() <= 1.45 {
                 T::c(5.0 / 3.0) + T::c(2.0 / 3.0) * (T::c(3.0) * (m + T::c(0.1)).ln()).tanh()
@@ -57,7 +57,11 @@ impl DragLaw for Loth {
                 T::c(2e-4) + T::c(8e-4) * (T::c(12.77) * (m - T::c(2.02))).tanh()
             };
             let hm = T::one() - T::c(0.258) * cm / (T::one() + T::c(514.0) * gm);
-            Ok(stokes_re * hm + T::c(0.42) * cm / (T::one() + T::c(42500.0) * gm / re.powf(1.16)) * re / T::c(24.0))
+            finite_positive(
+                self.name(),
+                st,
+                stokes_re * hm + T::c(0.42) * cm / (T::one() + T::c(42500.0) * gm / re.powf(1.16)) * re / T::c(24.0),
+            )
         }
     }
 }

@@ -42,6 +42,20 @@ pub enum LawError {
         /// The allowed range.
         range: &'static str,
     },
+    /// In-range inputs whose combination the law cannot evaluate (overflow).
+    #[error("{law}: no finite positive value at Re = {re:e}, M = {mach:e}, Kn = {kn:e} (got {value:e})")]
+    Overflow {
+        /// The law.
+        law: &'static str,
+        /// Reynolds number.
+        re: f64,
+        /// Mach number.
+        mach: f64,
+        /// Knudsen number.
+        kn: f64,
+        /// The value computed.
+        value: f64,
+    },
     /// A model parameter outside its range.
     #[error("{law}: parameter `{field}` = {value:e} is outside the allowed range ({range})")]
     InvalidParameter {
@@ -65,6 +79,16 @@ pub(crate) fn check_input(
     range: &'static str,
 ) -> Result<(), LawError> {
     if ok { Ok(()) } else { Err(LawError::InvalidInput { law, quantity, value, range }) }
+}
+
+/// A law's value, or an error where the inputs, each in range, combine to a
+/// value the formula cannot represent (an overflow at extreme Re, M or Kn).
+pub(crate) fn finite_positive<T: Real>(law: &'static str, s: &DragInput<T>, f: T) -> Result<T, LawError> {
+    if f.is_finite() && f.value() > 0.0 {
+        Ok(f)
+    } else {
+        Err(LawError::Overflow { law, re: s.re.value(), mach: s.mach.value(), kn: s.kn.value(), value: f.value() })
+    }
 }
 
 /// `Ok` if `ok`, else [`LawError::InvalidParameter`].

@@ -7,7 +7,7 @@
 //!   1980) \[R\], rarefied and compressible; $M/Re$ from the Knudsen number so it
 //!   stays finite as $\Delta u \to 0$.
 
-use crate::particles::drag::{DragInput, LawError, check_input};
+use crate::particles::drag::{DragInput, LawError, check_input, finite_positive};
 use crate::real::Real;
 
 /// A heat-transfer law.
@@ -34,7 +34,7 @@ impl HeatTransferLaw for RanzMarshall {
     }
     fn nusselt<T: Real>(&self, s: &DragInput<T>, pr: f64) -> Result<T, LawError> {
         check(self.name(), s, pr)?;
-        Ok(T::c(2.0) + T::c(0.6 * pr.powf(1.0 / 3.0)) * s.re.sqrt())
+        finite_positive(self.name(), s, T::c(2.0) + T::c(0.6 * pr.powf(1.0 / 3.0)) * s.re.sqrt())
     }
 }
 
@@ -50,6 +50,6 @@ impl HeatTransferLaw for CarlsonHoglund {
         check(self.name(), s, pr)?;
         let re = s.re;
         let nu0 = T::c(2.0) + T::c(0.459 * pr.powf(0.33)) * if re.value() > 0.0 { re.powf(0.55) } else { T::zero() };
-        Ok(nu0 / (T::one() + T::c(3.42 / pr) * s.mach_over_re() * nu0))
+        finite_positive(self.name(), s, nu0 / (T::one() + T::c(3.42 / pr) * s.mach_over_re() * nu0))
     }
 }

@@ -149,7 +149,9 @@ mod serde_arrays {
 /// The [`Default`] is Loth drag (valid from continuum to free-molecular flow
 /// and up to hypersonic Mach numbers), no heating, the default
 /// [`AbmParams`] (ABM4 PECE, adaptive at tolerance 1e-8), $t_{\max}$ = 1 s,
-/// no domain box (both corners infinite) and no trajectories.
+/// no domain box (both corners infinite), no trajectories and no limit on the
+/// distance per step (set [`TrackerParams::max_travel`] for fields with
+/// uniform regions).
 #[derive(Clone, Copy, Debug)]
 pub struct TrackerParams<const D: usize> {
     /// Drag law.
@@ -166,6 +168,14 @@ pub struct TrackerParams<const D: usize> {
     pub domain_upper: [f64; D],
     /// Trajectories to record (`None`: impact records only).
     pub trajectories: Option<TrajectorySampling>,
+    /// Largest distance a particle travels in one adaptive step (m, > 0;
+    /// infinite: no limit). Where the gas acceleration is exactly zero (a
+    /// uniform channel, outside a field) the error estimate vanishes and the
+    /// steps grow without bound, so a step can jump over a feature of the
+    /// field (the turn of the flow into a nozzle) and fly through it
+    /// ballistically; a fraction of the field's smallest feature (half the
+    /// throat half-height for a nozzle, an element for a DG field) prevents that.
+    pub max_travel: f64,
 }
 
 impl<const D: usize> Default for TrackerParams<D> {
@@ -178,6 +188,7 @@ impl<const D: usize> Default for TrackerParams<D> {
             domain_lower: [f64::NEG_INFINITY; D],
             domain_upper: [f64::INFINITY; D],
             trajectories: None,
+            max_travel: f64::INFINITY,
         }
     }
 }
@@ -373,6 +384,10 @@ impl<const D: usize, F: FlowField<D>, S: Surface<D>> BatchSystem for System<'_, 
     fn accept_event(&self, _i: usize, k: usize, _t: f64, y: &[f64]) -> bool {
         self.surfaces.get(k).is_none_or(|w| w.covers(y))
     }
+    fn max_step(&self, _i: usize, _t: f64, y: &[f64]) -> f64 {
+        let speed = y[D..2 * D].iter().map(|v| v * v).sum::<f64>().sqrt();
+        if speed > 0.0 { self.p.max_travel / speed } else { f64::INFINITY }
+    }
 }
 
 fn check(ok: bool, field: &'static str, reason: impl FnOnce() -> String) -> Result<(), TrackerError> {
@@ -389,6 +404,7 @@ fn validate<const D: usize>(particle: &ParticleProps, p: &TrackerParams<D>) -> R
     check(pos(particle.diameter), "particle.diameter", || format!("{} m must be positive", particle.diameter))?;
     check(pos(particle.density), "particle.density", || format!("{} kg/m^3 must be positive", particle.density))?;
     check(pos(p.t_max), "t_max", || format!("{} s must be positive", p.t_max))?;
+    check(p.max_travel > 0.0, "max_travel", || format!("{} m must be positive (infinite: no limit)", p.max_travel))?;
     for j in 0..D {
         check(p.domain_lower[j] < p.domain_upper[j], "domain_upper", || {
             format!("{:?} must exceed domain_lower {:?} in every direction", p.domain_upper, p.domain_lower)

@@ -162,6 +162,7 @@ pub struct Polygon {
 
 /// Why a polygon was rejected.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum PolygonError {
     /// Fewer than three vertices.
     #[error("polygon '{tag}' has {n} vertices; at least 3 are needed")]
