@@ -23,7 +23,9 @@ mod strength;
 mod validate;
 
 pub use eos::{EquationOfState, IdealGasEos, Jh2Polynomial, MieGruneisen, StiffenedGas};
-pub use point_update::{MAX_STRAIN_INCREMENT, MaterialPoint, PointUpdateInfo, ThermalProperties, update_material_point};
+pub use point_update::{
+    MAX_STRAIN_INCREMENT, MaterialPoint, PointUpdateInfo, ThermalProperties, update_material_point,
+};
 pub use strength::{
     ElasticPerfectlyPlastic, JohnsonCook, JohnsonCookDamage, JohnsonHolmquist2, StrengthInput, StrengthModel,
 };

@@ -21,29 +21,19 @@
 //! [`IntegrationStats`].
 
 mod adams;
-mod adams_batch;
-mod adams_coefficients;
-mod adaptive;
 pub mod events;
-mod explicit_rk;
 mod exponential;
-mod low_storage;
+mod runge_kutta;
 pub mod stability;
-mod tableau;
 
 pub use adams::{
-    AbmMode, AbmOutcome, AbmParams, AbmStats, AdamsBashforthMoulton, MAX_ORDER, StepControl, StiffnessPolicy,
+    AbmMode, AbmOutcome, AbmParams, AbmStats, AdamsBashforthMoulton, AdamsBatch, BatchOutcome, BatchSystem, MAX_ORDER,
+    Rational, StepControl, StiffnessPolicy, adams_bashforth, adams_bashforth_error_constant, adams_moulton,
+    adams_moulton_error_constant,
 };
-pub use adams_batch::{AdamsBatch, BatchOutcome, BatchSystem};
-pub use adams_coefficients::{
-    Rational, adams_bashforth, adams_bashforth_error_constant, adams_moulton, adams_moulton_error_constant,
-};
-pub use adaptive::{AdaptiveParams, PiController};
 pub use events::{EventAction, EventFunction, EventHit};
-pub use explicit_rk::ExplicitRungeKutta;
 pub use exponential::{ExponentialRk2, RelaxationSystem, phi12};
-pub use low_storage::LowStorageRk;
-pub use tableau::ButcherTableau;
+pub use runge_kutta::{AdaptiveParams, ButcherTableau, ExplicitRungeKutta, LowStorageRk, PiController};
 
 use serde::{Deserialize, Serialize};
 use thiserror::Error;

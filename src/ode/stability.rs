@@ -7,8 +7,7 @@
 //! is the largest $r$ with $|R(-x)| \le 1$ on $[0, r]$.
 
 use super::ButcherTableau;
-use super::adams::AbmMode;
-use super::adams_coefficients::{adams_bashforth, adams_moulton, to_f64};
+use super::adams::{AbmMode, adams_bashforth, adams_moulton, to_f64};
 
 /// Coefficients $\gamma_0..\gamma_s$ of the stability polynomial (ascending powers).
 pub fn stability_polynomial(t: &ButcherTableau) -> Vec<f64> {

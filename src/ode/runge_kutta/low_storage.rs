@@ -9,7 +9,7 @@
 //! Phys. 35 (1980) 48–56; M. H. Carpenter, C. A. Kennedy, *Fourth-order
 //! 2N-storage Runge–Kutta schemes*, NASA TM-109112 (1994).
 
-use super::{
+use crate::ode::{
     ButcherTableau, DEFAULT_GROWTH_LIMIT, IntegrationStats, OdeError, OdeSystem, StageHook, check_bounded, check_size,
     check_step, equal_steps, growth_bound, stats_since,
 };

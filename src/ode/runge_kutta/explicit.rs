@@ -1,6 +1,6 @@
 //! Explicit Runge–Kutta integration by Butcher tableau, fixed step.
 
-use super::{
+use crate::ode::{
     ButcherTableau, DEFAULT_GROWTH_LIMIT, IntegrationStats, OdeError, OdeSystem, StageHook, check_bounded, check_size,
     check_step, equal_steps, growth_bound, stats_since,
 };

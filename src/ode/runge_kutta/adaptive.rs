@@ -11,7 +11,7 @@
 //! $[\text{fac}_{\min}, \text{fac}_{\max}]$ (no growth right after a rejection).
 //! The first step follows Hairer, Nørsett & Wanner, *Solving ODEs I*, §II.4.
 
-use super::{ExplicitRungeKutta, IntegrationStats, OdeError, OdeSystem, StageHook, check_interval};
+use crate::ode::{ExplicitRungeKutta, IntegrationStats, OdeError, OdeSystem, StageHook, check_interval};
 use serde::{Deserialize, Serialize};
 
 /// Tolerances and limits of adaptive integration.
@@ -110,7 +110,7 @@ impl ExplicitRungeKutta {
             });
         }
         check_interval(t0, t1, 1.0)?;
-        super::check_size(self.stage.len(), y.len())?;
+        crate::ode::check_size(self.stage.len(), y.len())?;
         if let Some(h0) = params.initial_step
             && !(h0 > 0.0 && h0.is_finite())
         {
@@ -125,7 +125,7 @@ impl ExplicitRungeKutta {
                 reason: format!("[{}, {}] must satisfy 0 <= min_step < max_step", params.min_step, params.max_step),
             });
         }
-        let bound = super::growth_bound(y, self.growth_limit);
+        let bound = crate::ode::growth_bound(y, self.growth_limit);
         let before = self.stats;
         let n = y.len();
         let b = self.tableau.b.clone();
@@ -169,7 +169,7 @@ impl ExplicitRungeKutta {
                 if let Some(f) = hook.as_mut() {
                     f(t + hh, &mut y_new);
                 }
-                super::check_bounded(t + hh, &y_new, bound)?;
+                crate::ode::check_bounded(t + hh, &y_new, bound)?;
                 y.copy_from_slice(&y_new);
                 t = if last { t1 } else { t + hh };
                 self.stats.steps += 1;

@@ -1,180 +1,12 @@
-//! Adams–Bashforth–Moulton predictor–corrector integration.
-//!
-//! Order $k$ (1 to [`MAX_ORDER`]): the predictor is Adams–Bashforth of order
-//! $k$ on the last $k$ accepted points, the corrector Adams–Moulton of order
-//! $k$ on the new point and the last $k - 1$. The coefficients are the
-//! integrals of the Lagrange polynomials through the *actual* past times
-//! (variable-coefficient Adams, mathematically the divided-difference form of
-//! Shampine & Gordon 1975), so a step-size change needs no restart; with equal
-//! steps they are the classical tables ([`adams_bashforth`](super::adams_bashforth)).
-//!
-//! Modes: PEC (one evaluation per step, the history holds $f$ at the predicted
-//! point), PECE (two), P(EC)$^m$E (corrector iterated $m$ times). The local
-//! error of the corrector is estimated by Milne's device,
-//! $\mathrm{LTE} \approx \frac{|C^{AM}_{k+1}|}{|C^{AB}_{k+1} - C^{AM}_{k+1}|}\,
-//! (\mathbf y^{c} - \mathbf y^{p})$, which drives the step size with ratio
-//! limits $[1/2, 2]$ (zero-stability of variable-step Adams). The first $k - 1$
-//! steps are Dormand–Prince 5(4) steps (order ≥ $k$, error-controlled in
-//! adaptive mode). Dense output on the last step integrates the corrector's
-//! interpolating polynomial (order $k$); after start-up steps it is cubic
-//! Hermite. After an event or an explicit [`AdamsBashforthMoulton::restart`]
-//! the method starts afresh, as needed after a discontinuity of $\mathbf f$.
-//!
-//! **Stiffness guard**: with two evaluations per step, $\rho \approx
-//! \|\mathbf f^c - \mathbf f^p\| / \|\mathbf y^c - \mathbf y^p\|$ estimates the
-//! dominant eigenvalue; when $h\rho$ exceeds 80 % of the method's real stability
-//! interval for 15 accepted steps in a row (the heuristic of Hairer & Wanner's
-//! DOPRI5, *Solving ODEs I*, §IV.2), the step is *stability-limited*. [`StiffnessPolicy::Fail`]
-//! then returns [`OdeError::Stiff`] with time and state; the remedy for drag
-//! relaxation is the exponential integrator [`super::ExponentialRk2`].
-//!
-//! References: E. Hairer, S. P. Nørsett, G. Wanner, *Solving ODEs I*, §III.1,
-//! §III.5, §III.7; L. F. Shampine, M. K. Gordon, *Computer Solution of ODEs*
-//! (1975); L. F. Shampine, *Stiffness and nonstiff differential equation
-//! solvers II*, Appl. Numer. Math. 1 (1985) 51–66.
+//! The Adams–Bashforth–Moulton step: start-up, predictor–corrector attempts
+//! with Milne's error estimate and step control, dense output, and the
+//! driver with event location shared by the single and the batched integrator.
 
-use super::adams_coefficients::{adams_bashforth_error_constant, adams_moulton_error_constant, to_f64};
-use super::events::{EventAction, EventFunction, EventHit, crosses, direction_ok, illinois};
-use super::stability::AdamsScheme;
-use super::{ButcherTableau, OdeError, OdeSystem};
-use serde::{Deserialize, Serialize};
-
-/// Highest order supported.
-pub const MAX_ORDER: usize = 5;
-const HIST: usize = MAX_ORDER + 1;
-/// History length per system (entries of times and of f).
-pub(crate) const HIST_LEN: usize = HIST;
-
-/// Predictor–corrector mode.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub enum AbmMode {
-    /// Adams–Bashforth alone (predict, evaluate); fixed steps only, since
-    /// Milne's error estimate needs the corrector.
-    Explicit,
-    /// Predict, evaluate, correct: one evaluation per step.
-    Pec,
-    /// Predict, evaluate, correct, evaluate: two evaluations per step.
-    Pece,
-    /// P(EC)^m E: the corrector iterated `m` ≥ 1 times, then a final evaluation.
-    Iterated(u8),
-}
-
-/// Fixed or adaptive steps.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub enum StepControl {
-    /// Constant step `h` (s), the last one shortened to hit the end time.
-    Fixed {
-        /// Step (s).
-        h: f64,
-    },
-    /// Error-controlled steps (weighted RMS norm, as for the Runge–Kutta pairs).
-    Adaptive {
-        /// Absolute tolerance.
-        atol: f64,
-        /// Relative tolerance.
-        rtol: f64,
-        /// First step (s), or automatic.
-        initial_step: Option<f64>,
-        /// Largest step (s).
-        max_step: f64,
-        /// Smallest step (s).
-        min_step: f64,
-    },
-}
-
-impl StepControl {
-    /// Error-controlled steps with tolerances `atol`, `rtol`, an automatic first
-    /// step and no step limits.
-    pub const fn adaptive(atol: f64, rtol: f64) -> Self {
-        StepControl::Adaptive { atol, rtol, initial_step: None, max_step: f64::INFINITY, min_step: 0.0 }
-    }
-}
-
-/// What to do when the step is limited by stability rather than accuracy.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum StiffnessPolicy {
-    /// Do not estimate.
-    Ignore,
-    /// Count stability-limited steps in [`AbmStats::stiff_steps`].
-    Detect,
-    /// Return [`OdeError::Stiff`].
-    Fail,
-}
-
-/// Settings of the Adams integrator.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct AbmParams {
-    /// Order $k$, 1 to [`MAX_ORDER`].
-    pub order: usize,
-    /// Predictor–corrector mode.
-    pub mode: AbmMode,
-    /// Step control.
-    pub control: StepControl,
-    /// Most step attempts.
-    pub max_steps: u64,
-    /// Stiffness guard.
-    pub stiffness: StiffnessPolicy,
-    /// Time tolerance of event location (s).
-    pub event_tol: f64,
-}
-
-impl AbmParams {
-    /// The default method (ABM4 PECE, stiffness detection) with adaptive steps
-    /// at tolerances `atol`, `rtol`.
-    pub fn adaptive(atol: f64, rtol: f64) -> Self {
-        Self { control: StepControl::adaptive(atol, rtol), ..Default::default() }
-    }
-}
-
-impl Default for AbmParams {
-    fn default() -> Self {
-        Self {
-            order: 4,
-            mode: AbmMode::Pece,
-            control: StepControl::adaptive(1e-8, 1e-8),
-            max_steps: 10_000_000,
-            stiffness: StiffnessPolicy::Detect,
-            event_tol: 1e-12,
-        }
-    }
-}
-
-/// Counters of Adams integration.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct AbmStats {
-    /// Accepted steps (start-up included).
-    pub steps: u64,
-    /// Rejected steps.
-    pub rejected: u64,
-    /// Right-hand-side evaluations.
-    pub rhs_evaluations: u64,
-    /// Accepted Dormand–Prince start-up steps.
-    pub startup_steps: u64,
-    /// Steps flagged as stability-limited.
-    pub stiff_steps: u64,
-    /// Restarts (after events or on request).
-    pub restarts: u64,
-}
-
-impl AbmStats {
-    pub(crate) fn add(&mut self, o: &AbmStats) {
-        self.steps += o.steps;
-        self.rejected += o.rejected;
-        self.rhs_evaluations += o.rhs_evaluations;
-        self.startup_steps += o.startup_steps;
-        self.stiff_steps += o.stiff_steps;
-        self.restarts += o.restarts;
-    }
-}
-
-/// How an integration ended.
-#[derive(Clone, Debug, PartialEq)]
-pub enum AbmOutcome {
-    /// The end time was reached.
-    Reached,
-    /// An event with [`EventAction::Stop`] fired.
-    Event(EventHit),
-}
+use super::coefficients::{adams_bashforth_error_constant, adams_moulton_error_constant, to_f64};
+use super::params::{AbmMode, AbmOutcome, AbmParams, AbmStats, HIST, MAX_ORDER, StepControl, StiffnessPolicy};
+use crate::ode::events::{EventAction, EventFunction, EventHit, crosses, direction_ok, illinois};
+use crate::ode::stability::AdamsScheme;
+use crate::ode::{ButcherTableau, OdeError, OdeSystem};
 
 /// Derived constants of a parameter set.
 #[derive(Clone, Copy, Debug)]
@@ -253,7 +85,7 @@ fn cached_stability(order: usize, scheme: AdamsScheme) -> f64 {
     if let Some(&v) = cache.lock().unwrap_or_else(|e| e.into_inner()).get(&(order, scheme)) {
         return v;
     }
-    let v = super::stability::adams_real_stability_interval(order, scheme);
+    let v = crate::ode::stability::adams_real_stability_interval(order, scheme);
     cache.lock().unwrap_or_else(|e| e.into_inner()).insert((order, scheme), v);
     v
 }
@@ -277,16 +109,16 @@ pub(crate) struct View<'a> {
 
 /// Scratch buffers of one thread.
 pub(crate) struct Workspace {
-    yp: Vec<f64>,
-    yc: Vec<f64>,
-    fp: Vec<f64>,
-    tmp: Vec<f64>,
-    stages: Vec<Vec<f64>>,
-    g_old: Vec<f64>,
-    g_new: Vec<f64>,
-    g_tmp: Vec<f64>,
-    dense: Vec<f64>,
-    dp: ButcherTableau,
+    pub(crate) yp: Vec<f64>,
+    pub(crate) yc: Vec<f64>,
+    pub(crate) fp: Vec<f64>,
+    pub(crate) tmp: Vec<f64>,
+    pub(crate) stages: Vec<Vec<f64>>,
+    pub(crate) g_old: Vec<f64>,
+    pub(crate) g_new: Vec<f64>,
+    pub(crate) g_tmp: Vec<f64>,
+    pub(crate) dense: Vec<f64>,
+    pub(crate) dp: ButcherTableau,
 }
 
 impl Workspace {
@@ -501,7 +333,7 @@ fn attempt<S: OdeSystem>(
         sys.rhs(t1, &ws.yc, &mut ws.fp).map_err(|e| OdeError::rhs(t1, e))?;
         stats.rhs_evaluations += 1;
     }
-    super::check_finite(t + h, &ws.yc)?;
+    crate::ode::check_finite(t + h, &ws.yc)?;
     // Stiffness: h * |lambda| against the stability interval.
     if !startup && m.p.stiffness != StiffnessPolicy::Ignore && m.final_evaluation() {
         let rho = if stiff_dy > 0.0 { norm2(&ws.fp, &ws.dense) / stiff_dy } else { 0.0 };
@@ -544,13 +376,13 @@ fn attempt<S: OdeSystem>(
 }
 
 /// The part of a system's state that dense output reads.
-struct DenseView<'a> {
-    y: &'a [f64],
-    y_prev: &'a [f64],
-    hist_t: &'a [f64],
-    hist_f: &'a [f64],
-    count: u32,
-    last_startup: bool,
+pub(crate) struct DenseView<'a> {
+    pub(crate) y: &'a [f64],
+    pub(crate) y_prev: &'a [f64],
+    pub(crate) hist_t: &'a [f64],
+    pub(crate) hist_f: &'a [f64],
+    pub(crate) count: u32,
+    pub(crate) last_startup: bool,
 }
 
 impl<'a> View<'a> {
@@ -567,7 +399,7 @@ impl<'a> View<'a> {
 }
 
 /// Dense output at `t` within the last accepted step into `out`.
-fn dense_output(m: &Method, v: &DenseView<'_>, t: f64, out: &mut [f64]) {
+pub(crate) fn dense_output(m: &Method, v: &DenseView<'_>, t: f64, out: &mut [f64]) {
     let n = v.y.len();
     let (t0, t1) = (v.hist_t[1], v.hist_t[0]);
     let h = t1 - t0;
@@ -693,133 +525,4 @@ pub(crate) fn integrate_view<S: OdeSystem>(
         std::mem::swap(&mut ws.g_old, &mut ws.g_new);
     }
     Ok(AbmOutcome::Reached)
-}
-
-/// The Adams–Bashforth–Moulton integrator for one system of size `n`.
-pub struct AdamsBashforthMoulton {
-    method: Method,
-    n: usize,
-    t: f64,
-    h: f64,
-    y_prev: Vec<f64>,
-    hist_t: Vec<f64>,
-    hist_f: Vec<f64>,
-    count: u32,
-    last_startup: bool,
-    stiff_run: u32,
-    ws: Workspace,
-    stats: AbmStats,
-    /// Events with [`EventAction::Continue`] recorded so far.
-    pub recorded_events: Vec<EventHit>,
-}
-
-impl AdamsBashforthMoulton {
-    /// An integrator for systems of size `n`.
-    pub fn new(n: usize, params: AbmParams) -> Result<Self, OdeError> {
-        Ok(Self {
-            method: Method::new(params)?,
-            n,
-            t: 0.0,
-            h: 0.0,
-            y_prev: vec![0.0; n],
-            hist_t: vec![0.0; HIST],
-            hist_f: vec![0.0; HIST * n],
-            count: 0,
-            last_startup: true,
-            stiff_run: 0,
-            ws: Workspace::new(n, 0),
-            stats: AbmStats::default(),
-            recorded_events: Vec::new(),
-        })
-    }
-
-    /// The settings.
-    pub fn params(&self) -> &AbmParams {
-        &self.method.p
-    }
-
-    /// The real stability interval of the method (PECE etc. as configured).
-    pub fn stability_interval(&self) -> f64 {
-        self.method.stability
-    }
-
-    /// Counters since construction.
-    pub fn stats(&self) -> AbmStats {
-        self.stats
-    }
-
-    /// Current time (s).
-    pub fn time(&self) -> f64 {
-        self.t
-    }
-
-    /// Current (or next proposed) step size (s).
-    pub fn step_size(&self) -> f64 {
-        self.h
-    }
-
-    /// Forgets the history: the next step starts afresh (use after a
-    /// discontinuity of the right-hand side or a change of the state).
-    pub fn restart(&mut self) {
-        if self.count > 0 {
-            self.stats.restarts += 1;
-        }
-        self.count = 0;
-    }
-
-    /// Integrates `y` from `t0` to `t_end`. If the integrator was used before
-    /// and `t0` equals its current time, the history is kept (continuation);
-    /// otherwise it starts afresh.
-    pub fn integrate<S: OdeSystem>(
-        &mut self,
-        sys: &mut S,
-        t0: f64,
-        y: &mut [f64],
-        t_end: f64,
-        events: Option<&mut dyn EventFunction>,
-    ) -> Result<AbmOutcome, OdeError> {
-        super::check_size(self.n, y.len())?;
-        if t0 != self.t {
-            self.t = t0;
-            self.count = 0;
-        }
-        let n_events = events.as_ref().map_or(0, |e| e.len());
-        if self.ws.g_old.len() != n_events {
-            self.ws = Workspace::new(self.n, n_events);
-        }
-        let mut v = View {
-            t: &mut self.t,
-            h: &mut self.h,
-            y,
-            y_prev: &mut self.y_prev,
-            hist_t: &mut self.hist_t,
-            hist_f: &mut self.hist_f,
-            count: &mut self.count,
-            last_startup: &mut self.last_startup,
-            stiff_run: &mut self.stiff_run,
-        };
-        integrate_view(
-            &self.method,
-            sys,
-            &mut v,
-            &mut self.ws,
-            &mut self.stats,
-            t_end,
-            events,
-            Some(&mut self.recorded_events),
-        )
-    }
-
-    /// Dense output at `t` within the last accepted step, given the current state `y_now`.
-    pub fn dense(&self, t: f64, y_now: &[f64], out: &mut [f64]) {
-        let v = DenseView {
-            y: y_now,
-            y_prev: &self.y_prev,
-            hist_t: &self.hist_t,
-            hist_f: &self.hist_f,
-            count: self.count,
-            last_startup: self.last_startup,
-        };
-        dense_output(&self.method, &v, t, out);
-    }
 }

@@ -4,8 +4,9 @@
 //! history; systems run in parallel (rayon), and since no value crosses
 //! systems the results are bitwise independent of the number of threads.
 
-use super::adams::{HIST_LEN, Method, View, Workspace, integrate_view};
-use super::{AbmOutcome, AbmParams, AbmStats, EventFunction, OdeError, OdeSystem};
+use super::method::{Method, View, Workspace, integrate_view};
+use super::params::{AbmOutcome, AbmParams, AbmStats, HIST_LEN};
+use crate::ode::{EventFunction, OdeError, OdeSystem};
 use rayon::prelude::*;
 
 /// A family of independent systems of equal size, indexed by system number.
@@ -156,7 +157,7 @@ impl AdamsBatch {
     ///
     /// An error (and nothing integrated) if `sys` has another size than the batch.
     pub fn integrate<B: BatchSystem>(&mut self, sys: &B, t_end: f64) -> Result<AbmStats, OdeError> {
-        super::check_size(self.n, sys.dim())?;
+        crate::ode::check_size(self.n, sys.dim())?;
         let (n, method, ne) = (self.n, self.method, sys.n_events());
         let chunks = self
             .t
