@@ -1,7 +1,8 @@
 //! Materials: every equation of state reproduces its own Hugoniot, and bad
 //! parameters and states are errors naming them (issue #11). Each test here
-//! fails on the code before that issue: the Mie–Grüneisen EOS was 0.4 % low
-//! at 500 m/s and 12 % low at 4000 m/s against its own Us–up Hugoniot, and
+//! fails on the code before that issue: the Mie–Grüneisen EOS was 1.3 % low
+//! at u_p = 500 m/s and 28 % low at u_p = 4000 m/s against its own Us–up
+//! Hugoniot (0.4 % and 12 % at copper-on-copper impacts of 500 and 4000 m/s), and
 //! the probes below returned numbers (0 Pa, −1e8 Pa, −2313 K, NaN) instead
 //! of errors.
 
@@ -35,7 +36,7 @@ fn metals() -> [MetalCard; 2] {
 
 /// On the Hugoniot of its own Us–up line (ρ_H = ρ0 Us/(Us − u_p),
 /// e_H = u_p²/2 from rest, p_H = ρ0 Us u_p), the EOS returns p_H to
-/// round-off. The pre-#11 factor (1 − Γ0 μ/2) gave 0.4 % too low at 500 m/s.
+/// round-off. The pre-#11 factor (1 − Γ0 μ/2) gave 1.3 % too low at u_p = 500 m/s.
 fn hugoniot_residual(eos: &MieGruneisen, up: f64) -> (f64, f64) {
     let us = eos.c0 + eos.s * up;
     let rho = eos.rho0 * us / (us - up);
@@ -58,12 +59,19 @@ proptest! {
     /// Over the whole compression range the card allows, p(ρ_H, e_H) = p_H
     /// to round-off and is positive.
     #[test]
-    fn every_metal_eos_is_on_its_hugoniot(frac in 1e-6f64..1.0, which in 0usize..2) {
+    fn every_metal_eos_is_on_its_hugoniot(log_frac in -8.0f64..0.0, which in 0usize..2) {
+        // Log-uniform over 1e-8 to 1 of the limit, so that the realistic range
+        // (u_p of a few km/s is 1e-2 of the 150-260 km/s limit) is sampled.
         let card = &metals()[which];
-        let up = frac * up_limit(&card.eos) * 0.999;
+        let up = 10f64.powf(log_frac) * up_limit(&card.eos) * 0.999;
         let (p, p_h) = hugoniot_residual(&card.eos, up);
         prop_assert!(p > 0.0, "negative pressure {p:e} under compression at u_p = {up}");
-        prop_assert!((p / p_h - 1.0).abs() < 1e-11, "u_p = {up}: {p:e} vs {p_h:e}");
+        // Round-off: ρ_H carries a relative error of a few ε, which μ = ρ/ρ0 − 1
+        // amplifies by (1 + μ)/μ, plus a few ε in the formula itself.
+        let us = card.eos.c0 + card.eos.s * up;
+        let mu = up / (us - up);
+        let tol = 1e-13 + 8.0 * f64::EPSILON * (1.0 + mu) / mu;
+        prop_assert!((p / p_h - 1.0).abs() < tol, "u_p = {up}: {p:e} vs {p_h:e} (tolerance {tol:e})");
     }
 
     /// The ideal and stiffened gas on their Rankine–Hugoniot curve from a

@@ -43,7 +43,8 @@ fn nozzle_params() -> TrackerParams<2> {
 }
 
 /// The field's velocity is tangent to the walls at |y| = h(x): v/u = h'(x)
-/// there (the pre-#11 field had v = 0 everywhere).
+/// there, at the isentropic speed of the axis (the pre-#11 field had v = 0
+/// everywhere).
 #[test]
 fn the_nozzle_flow_follows_its_walls() {
     let nj = NozzleJet::aerosol_deposition(Keyes::AIR);
@@ -52,6 +53,8 @@ fn the_nozzle_flow_follows_its_walls() {
         let h = nj.half_height(x);
         let g = nj.state(&[x, h], 0.0).unwrap();
         assert!((g.velocity[1] / g.velocity[0] - slope).abs() < 1e-12, "x = {x}");
+        let axis = nj.state(&[x, 0.0], 0.0).unwrap();
+        assert!((g.velocity[0].hypot(g.velocity[1]) / axis.velocity[0] - 1.0).abs() < 1e-12, "speed");
         let mid = nj.state(&[x, 0.5 * h], 0.0).unwrap();
         assert!((mid.velocity[1] / mid.velocity[0] - 0.5 * slope).abs() < 1e-12);
         assert_eq!(nj.state(&[x, 0.0], 0.0).unwrap().velocity[1], 0.0);
@@ -107,6 +110,24 @@ fn particles_stay_inside_the_nozzle_walls() {
             assert!(imp.point[0] <= 1e-12 && imp.point[0] >= -nj.nozzle_length - 1e-12, "{:?}", imp.point);
         }
     }
+}
+
+/// The trap `max_travel` closes: a particle starting at the gas velocity in
+/// the uniform channel has zero acceleration, the error estimate vanishes and
+/// the adaptive step grows until one step jumps over the turn of the flow
+/// into the constriction, so the particle flies straight into the wall.
+/// With steps of at most 0.1 mm it follows the turn (0.25 µm particles do).
+#[test]
+fn a_step_limit_keeps_steps_from_jumping_over_the_nozzle_entry() {
+    let nj = NozzleJet::aerosol_deposition(Keyes::AIR);
+    let start = at_gas_state(&nj, &[[-10.6e-3, 1.5e-3]]).unwrap();
+    let p = ParticleProps { diameter: 0.25e-6, density: 3950.0 };
+    let unlimited = TrackerParams { max_travel: f64::INFINITY, ..nozzle_params() };
+    let r = track(&nj, &nj.walls(), p, &start, unlimited).unwrap();
+    assert_eq!(r.impacts[0].tag, NOZZLE_WALL_TAG);
+    assert!((r.impacts[0].point[1] - 1.5e-3).abs() < 1e-9, "flew straight: {:?}", r.impacts[0].point);
+    let r = track(&nj, &nj.walls(), p, &start, nozzle_params()).unwrap();
+    assert_eq!(r.outcomes[0], Outcome::LeftDomain, "follows the flow through the throat: {:?}", r.impacts);
 }
 
 /// A particle that leaves the field ends there with `LeftField` (it used to

@@ -95,7 +95,7 @@ fn a_segment_is_missed_beyond_its_ends_and_statistics_add_up() {
             assert_eq!(*o, Outcome::LeftDomain);
         }
     }
-    let h = &histograms(&walls, &r.impacts, 0.1)[0];
+    let h = &histograms(&walls, &r.impacts, 0.1).unwrap()[0];
     assert_eq!(h.counts.len(), 10);
     assert_eq!(h.counts.iter().sum::<u64>() as usize, r.impacts.len());
     assert!(h.mean_normal_velocity.iter().zip(&h.counts).all(|(v, c)| *c == 0 || (v - 5.0).abs() < 1e-9));

@@ -77,7 +77,7 @@ fn a_polygon_is_missed_outside_its_edges() {
     assert_eq!(r.outcomes[2..], [Outcome::LeftDomain, Outcome::LeftDomain]);
     assert!((r.impacts[1].position - 0.75).abs() < 1e-12 && (r.impacts[1].position2 - 0.9).abs() < 1e-12);
     assert!((r.impacts[1].normal_velocity - 4.0).abs() < 1e-9);
-    let h = &histograms(&surfaces, &r.impacts, 0.5)[0];
+    let h = &histograms(&surfaces, &r.impacts, 0.5).unwrap()[0];
     assert_eq!(h.counts, vec![1, 1]);
 }
 

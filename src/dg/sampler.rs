@@ -240,13 +240,20 @@ impl<const D: usize> Sampler<D> {
     }
 
     /// The nodal field `u` at a located point; an error if `u` is not a field
-    /// on the sampler's nodes (length) or `at` names no element of it.
+    /// on the sampler's nodes (length), `at` names no element of it or its
+    /// reference coordinates are outside the element (or not finite).
     pub fn evaluate<const NV: usize>(&self, u: &[[f64; NV]], at: &Location<D>) -> Result<[f64; NV], DgError> {
         self.check_len(u.len())?;
         if at.element >= self.boxes.len() {
             return Err(DgError::InvalidParameter {
                 field: "at.element",
                 reason: format!("element {} of a mesh of {}", at.element, self.boxes.len()),
+            });
+        }
+        if !at.reference.iter().all(|r| r.abs() <= 1.0 + 1e-10) {
+            return Err(DgError::InvalidParameter {
+                field: "at.reference",
+                reason: format!("{:?} is not in the reference element [-1, 1]^{D}", at.reference),
             });
         }
         let (l, _) = self.weights(&at.reference);

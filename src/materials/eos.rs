@@ -259,7 +259,9 @@ impl EquationOfState for MieGruneisen {
 }
 
 /// The JH-2 polynomial EOS $p = K_1\mu + K_2\mu^2 + K_3\mu^3$ in compression,
-/// $p = K_1\mu$ in tension (Johnson & Holmquist 1994). The bulking pressure
+/// $p = K_1\mu$ in tension (Johnson & Holmquist 1994); independent of $e$
+/// (any finite energy is accepted). A compression where the polynomial is
+/// not positive (a card with a strongly negative $K_2$) is an error. The bulking pressure
 /// $\Delta P$ of damaged material is part of the material-point state and is
 /// added by the point update, not here.
 #[derive(Clone, Debug, PartialEq)]
@@ -298,6 +300,14 @@ impl EquationOfState for Jh2Polynomial {
         } else {
             T::c(self.k1) * mu
         };
+        if mu.value() > 0.0 && p.value() <= 0.0 {
+            return Err(out_of_domain(
+                &self.name,
+                format!("the polynomial K1 mu + K2 mu^2 + K3 mu^3 is not positive at mu = {:.3}", mu.value()),
+                rho.value(),
+                e.value(),
+            ));
+        }
         finite_pressure(&self.name, p, rho, e)
     }
 }

@@ -61,9 +61,10 @@ pub trait StrengthModel: Send + Sync {
     /// Failure strain $\varepsilon_f > 0$ at stress triaxiality $\sigma_m/\sigma_{eq}$,
     /// or `None` without damage; an error for invalid parameters, state or a
     /// non-finite triaxiality.
-    fn failure_strain<T: Real>(&self, s: &StrengthInput<T>, _triaxiality: T) -> Result<Option<T>, MaterialError> {
+    fn failure_strain<T: Real>(&self, s: &StrengthInput<T>, triaxiality: T) -> Result<Option<T>, MaterialError> {
         self.validate()?;
         s.check(self.name())?;
+        input(self.name(), "triaxiality", triaxiality.value(), triaxiality.is_finite(), "finite")?;
         Ok(None)
     }
     /// Most negative pressure the material sustains (Pa, ≤ 0) at damage `d`.
@@ -333,9 +334,10 @@ impl StrengthModel for JohnsonHolmquist2 {
         let sf = self.fractured(ps, s.strain_rate);
         finite_result(&self.name, "flow stress (Pa)", ((si - d * (si - sf)) * T::c(self.sigma_hel())).max(T::zero()))
     }
-    fn failure_strain<T: Real>(&self, s: &StrengthInput<T>, _triax: T) -> Result<Option<T>, MaterialError> {
+    fn failure_strain<T: Real>(&self, s: &StrengthInput<T>, triax: T) -> Result<Option<T>, MaterialError> {
         self.validate()?;
         s.check(&self.name)?;
+        input(&self.name, "triaxiality", triax.value(), triax.is_finite(), "finite")?;
         let x = s.pressure / T::c(self.p_hel) + T::c(self.tensile_strength / self.p_hel);
         let ef = if x.value() > 0.0 { T::c(self.d1) * x.powf(self.d2) } else { T::zero() };
         finite_result(&self.name, "failure strain", ef.max(T::c(self.eps_f_min.max(1e-12)))).map(Some)

@@ -72,9 +72,10 @@ pub type StageHook<'a> = &'a mut dyn FnMut(f64, &mut [f64]);
 #[derive(Debug, Error)]
 #[non_exhaustive]
 pub enum OdeError {
-    /// The right-hand side failed (the system's error names the time and
-    /// place: `DgError` does, and the batch integrator adds the time).
-    #[error("right-hand side failed: {source}")]
+    /// The right-hand side failed. The message names the time unless the
+    /// system's error already does (`DgError`, the batch integrator's), so
+    /// it is never said twice.
+    #[error("right-hand side failed{}: {source}", time_unless_named(*time, source.as_ref()))]
     Rhs {
         /// Time of the failing evaluation (s).
         time: f64,
@@ -150,6 +151,12 @@ pub enum OdeError {
     },
 }
 
+/// " at t = … s", or nothing where `source`'s message names that time already.
+fn time_unless_named(time: f64, source: &(dyn std::error::Error + Send + Sync)) -> String {
+    let t = format!("t = {time:e}");
+    if source.to_string().contains(&t) { String::new() } else { format!(" at {t} s") }
+}
+
 impl OdeError {
     pub(crate) fn rhs<E: std::error::Error + Send + Sync + 'static>(time: f64, e: E) -> Self {
         OdeError::Rhs { time, source: Box::new(e) }
@@ -173,7 +180,11 @@ pub struct IntegrationStats {
 /// genuine exponential growth over some 23 e-folds pass and stops an unstable
 /// run (whose error grows by a fixed factor per step) hundreds of orders of
 /// magnitude before overflow. Each integrator's `set_growth_limit` changes it
-/// (`None` turns the check off).
+/// (`None` turns the check off). The bound is relative to the initial state:
+/// a zero initial state has no bound, and a run that legitimately grows by
+/// more than 10^10 from a small start (a transient from rest) must raise or
+/// disable it. The Adams integrators have no growth check (their error
+/// control, or the caller's fixed step, decides).
 pub const DEFAULT_GROWTH_LIMIT: f64 = 1e10;
 
 /// The bound $g\max_i|y_{0,i}|$ for growth factor `g` (infinite without a

@@ -60,6 +60,16 @@ pub enum RiemannError {
         /// Why.
         reason: &'static str,
     },
+    /// An invalid solver setting.
+    #[error("invalid exact Riemann solver setting `{field}` = {value:e} ({reason})")]
+    InvalidParameter {
+        /// The setting.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+        /// Why.
+        reason: &'static str,
+    },
     /// Newton's method did not converge.
     #[error("the star-pressure iteration did not converge in {iterations} iterations (last p = {pressure:e})")]
     NoConvergence {
@@ -207,6 +217,16 @@ impl ExactRiemannSolver {
         left: RiemannState<T>,
         right: RiemannState<T>,
     ) -> Result<RiemannSolution<T>, RiemannError> {
+        if !(self.gamma > 1.0 && self.gamma.is_finite()) {
+            return Err(RiemannError::InvalidParameter { field: "gamma", value: self.gamma, reason: "must exceed 1" });
+        }
+        if !(self.tolerance > 0.0 && self.tolerance.is_finite()) || self.max_iterations == 0 {
+            return Err(RiemannError::InvalidParameter {
+                field: "tolerance/max_iterations",
+                value: self.tolerance,
+                reason: "the tolerance must be positive and finite, with at least one iteration",
+            });
+        }
         let (vl, vr) = (check("left", &left)?, check("right", &right)?);
         let sol = |star| Ok(RiemannSolution { gamma: self.gamma, left, right, star });
         if vl || vr {

@@ -109,5 +109,5 @@ pub fn drag_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
 pub const DRAG_INTRO: &str = "Drag coefficients of every drag law over Re = 0.01–10^4 at Mach 0.1–10 (Kn from \
 Kn = sqrt(pi gamma/2) M/Re, gamma = 1.4, T_w/T = 1), and the viscosity laws for air from 10 to 1000 K. The tests \
 hold Henderson and Loth to the computed anchors of `docs/reference-values.md` (Henderson and Loth drag anchors) (0.2 %), the \
-viscosity laws to its §1.3 table. JSON rows: `law`, `re`, `mach`, `kn`, `cd`; for viscosity `law`, `temperature`, \
+viscosity laws to its viscosity table. JSON rows: `law`, `re`, `mach`, `kn`, `cd`; for viscosity `law`, `temperature`, \
 `viscosity`.";

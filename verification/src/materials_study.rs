@@ -109,7 +109,7 @@ pub fn materials_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
         }
     }
     // The EOS on its own Hugoniot.
-    md.push_str("\n## Mie–Grüneisen EOS on its own Hugoniot\n\nAt the Hugoniot state of each card's linear Us–up line (ρ_H = ρ0 Us/(Us − up), e_H = up²/2 from rest, p_H = ρ0 Us up), the EOS pressure p(ρ_H, e_H) against p_H, up to the card's limit (95 % of the singular compression μ = 1/(s − 1)). Before 0.2 the EOS used the factor (1 − Γ0μ/2) instead of (1 − Γ0μ/(2(1 + μ))) and was 0.4 % low at 500 m/s, 12 % at 4000 m/s.\n\n| material | up (m/s) | p_H (GPa) | p_EOS (GPa) | relative difference |\n|---|---:|---:|---:|---:|\n");
+    md.push_str("\n## Mie–Grüneisen EOS on its own Hugoniot\n\nAt the Hugoniot state of each card's linear Us–up line (ρ_H = ρ0 Us/(Us − up), e_H = up²/2 from rest, p_H = ρ0 Us up), the EOS pressure p(ρ_H, e_H) against p_H, up to the card's limit (95 % of the singular compression μ = 1/(s − 1)). Until issue #11 the EOS used the factor (1 − Γ0μ/2) instead of (1 − Γ0μ/(2(1 + μ))): on this table that was 1.3 % low at up = 500 m/s and 28 % at up = 4000 m/s for copper (0.4 % and 12 % at the symmetric impact velocities 500 and 4000 m/s, up = v/2).\n\n| material | up (m/s) | p_H (GPa) | p_EOS (GPa) | relative difference |\n|---|---:|---:|---:|---:|\n");
     for m in &metals {
         let e = &m.eos;
         let mu = 0.95 / (e.s - 1.0);

@@ -24,14 +24,17 @@ fn adaptive(tol: f64) -> AbmParams {
     AbmParams::adaptive(tol, tol)
 }
 
-/// The aerosol-deposition nozzle (ad-process.md) with a model jet.
+/// The aerosol-deposition nozzle (`NozzleJet::aerosol_deposition`, geometry in
+/// `docs/theory/particles.md`) with a model jet.
 pub fn ad_nozzle<V: ViscosityLaw>(viscosity: V) -> NozzleJet<V> {
     NozzleJet::aerosol_deposition(viscosity)
 }
 
 /// The target: the substrate face 10 mm downstream of the throat, 7.5 mm high
 /// (centred on the axis), its 0.4 mm side faces, and the exposed front face of
-/// the 29.5 mm backplate behind it (ad-process.md). The fluid lies upstream.
+/// the 29.5 mm backplate (4.2 mm thick) it is mounted on, as in the AD study
+/// (`docs/theory/particles.md`). Walls are solid from both sides, so the
+/// orientation of these segments only fixes their coordinate axes.
 fn target() -> Vec<Wall> {
     let w = |a: [f64; 2], b: [f64; 2], tag: &str| Wall { a, b, tag: tag.into() };
     let (x_s, x_b, h_s, h_b) = (10e-3, 10.4e-3, 3.75e-3, 14.75e-3);
@@ -241,7 +244,7 @@ pub fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
         ));
         rows.push(json!({"kind": "nozzle-outcomes", "diameter": d, "model": "Loth/Keyes", "substrate": f[0], "nozzle_wall": f[1], "other_wall": f[2], "left_domain": f[3], "left_field": f[4], "trapped": f[5], "failed": f[6], "mean_normal_velocity": runs[1].mean_normal_velocity}));
     }
-    md.push_str("\n### Where the particles go (Loth/Keyes, 256 per size)\n\nFractions of all particles: the substrate face; the nozzle or channel wall (the field's streamlines follow the converging walls, v = u (y/h) h'(x), and particles too heavy to follow them hit the wall); other walls (substrate sides, backplate); left the domain box; left the field (past the model jet's edge); trapped; failed. Each row sums to 1. The mean normal velocity is over the substrate-face impacts only.\n\n| d (um) | substrate | nozzle wall | other wall | left domain | left field | trapped | failed | mean v_n (m/s) |\n|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    md.push_str("\n### Where the particles go (Loth/Keyes, 256 per size)\n\nFractions of all particles: the substrate face; the nozzle or channel wall (the field's streamlines follow the converging walls, tan phi = (y/h) h'(x), and particles too heavy to follow the turn into the constriction hit the wall); other walls (substrate sides, backplate); left the domain box; left the field (past the model jet's edge); trapped; failed. Each row sums to 1. The mean normal velocity is over the substrate-face impacts only.\n\n| d (um) | substrate | nozzle wall | other wall | left domain | left field | trapped | failed | mean v_n (m/s) |\n|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for r in &outcome_rows {
         md.push_str(r);
         md.push('\n');

@@ -49,7 +49,24 @@ impl Method {
                     reason: format!("{h0} is not a positive, finite step"),
                 });
             }
+            StepControl::Adaptive { min_step, max_step, .. }
+                if !(min_step >= 0.0 && min_step.is_finite() && max_step > min_step) =>
+            {
+                return Err(OdeError::InvalidParameter {
+                    field: "min_step/max_step",
+                    reason: format!("[{min_step}, {max_step}] must satisfy 0 <= min_step < max_step"),
+                });
+            }
             _ => {}
+        }
+        if !(p.event_tol > 0.0 && p.event_tol.is_finite()) {
+            return Err(OdeError::InvalidParameter {
+                field: "event_tol",
+                reason: format!("{} s must be positive and finite", p.event_tol),
+            });
+        }
+        if p.max_steps == 0 {
+            return Err(OdeError::InvalidParameter { field: "max_steps", reason: "must be at least 1".into() });
         }
         let (cab, cam) =
             (to_f64(adams_bashforth_error_constant(p.order)), to_f64(adams_moulton_error_constant(p.order)));
@@ -117,6 +134,8 @@ pub(crate) struct Workspace {
     pub(crate) g_old: Vec<f64>,
     pub(crate) g_new: Vec<f64>,
     pub(crate) g_tmp: Vec<f64>,
+    /// Located crossing of each event in the current step (θ ∈ [0, 1]; infinite: none).
+    pub(crate) theta: Vec<f64>,
     pub(crate) dense: Vec<f64>,
     pub(crate) dp: ButcherTableau,
 }
@@ -133,6 +152,7 @@ impl Workspace {
             g_old: vec![0.0; n_events],
             g_new: vec![0.0; n_events],
             g_tmp: vec![0.0; n_events],
+            theta: vec![f64::INFINITY; n_events],
             dense: vec![0.0; n],
             dp,
         }
@@ -473,7 +493,7 @@ pub(crate) fn integrate_view<S: OdeSystem>(
         ev.eval(*v.t, v.y, &mut ws.g_new);
         let (t0, t1) = (v.hist_t[1], v.hist_t[0]);
         let tol = m.p.event_tol / (t1 - t0).abs().max(f64::MIN_POSITIVE);
-        let mut first: Option<(f64, usize)> = None;
+        ws.theta.fill(f64::INFINITY);
         for i in 0..ev.len() {
             if crosses(ws.g_old[i], ws.g_new[i]) && direction_ok(ev.direction(i), ws.g_old[i], ws.g_new[i]) {
                 let (g0, g1) = (ws.g_old[i], ws.g_new[i]);
@@ -496,13 +516,19 @@ pub(crate) fn integrate_view<S: OdeSystem>(
                 };
                 let t_root = t0 + theta * (t1 - t0);
                 dense_output(m, &v.dense_view(), t_root, &mut ws.dense);
-                // Crossings within twice the location tolerance of an earlier-indexed one are
-                // simultaneous with it (each is located to `tol`); the lowest index wins.
-                if ev.accept(i, t_root, &ws.dense) && first.is_none_or(|(th, _)| theta < th - 2.0 * tol) {
-                    first = Some((theta, i));
+                if ev.accept(i, t_root, &ws.dense) {
+                    ws.theta[i] = theta;
                 }
             }
         }
+        // The earliest crossing, and every crossing within twice the location tolerance
+        // of it (each is located to `tol`) is simultaneous with it: the lowest index wins.
+        let earliest = ws.theta.iter().fold(f64::INFINITY, |a, &b| a.min(b));
+        let first = earliest
+            .is_finite()
+            .then(|| ws.theta.iter().position(|&th| th <= earliest + 2.0 * tol))
+            .flatten()
+            .map(|i| (ws.theta[i], i));
         if let Some((theta, i)) = first {
             let te = t0 + theta * (t1 - t0);
             dense_output(m, &v.dense_view(), te, &mut ws.dense);

@@ -119,7 +119,7 @@ impl ExplicitRungeKutta {
                 reason: format!("{h0} is not a positive, finite step"),
             });
         }
-        if !(params.max_step > 0.0 && params.min_step >= 0.0 && params.min_step.is_finite()) {
+        if !(params.max_step > params.min_step && params.min_step >= 0.0 && params.min_step.is_finite()) {
             return Err(OdeError::InvalidParameter {
                 field: "min_step/max_step",
                 reason: format!("[{}, {}] must satisfy 0 <= min_step < max_step", params.min_step, params.max_step),

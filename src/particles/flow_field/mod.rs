@@ -17,10 +17,10 @@
 //!   then holds that state. The model has no shocks: it underestimates the
 //!   over-expansion of a real under-expanded plume (which reaches Mach ≈ 10 in
 //!   the aerosol-deposition CFD) and is meant only as the cheapest fidelity
-//!   level. Its velocity carries the transverse component of a slender
-//!   channel, $v = u\,(y/h)\,h'(x)$, so the flow follows the walls, and its
-//!   channel and nozzle walls are surfaces for the tracker
-//!   ([`NozzleJet::walls`]).
+//!   level. Its velocity follows the streamlines $y/h(x) = $ const of the
+//!   channel, $\tan\varphi = (y/h)\,h'(x)$, at the isentropic speed, so the
+//!   flow follows the walls, and its channel and nozzle walls are surfaces
+//!   for the tracker ([`NozzleJet::walls`]).
 //!
 //! And a computed field: [`EulerDgField`], an Euler DG solution sampled at the
 //! particle position (point location and the DG interpolant, `dg::Sampler`).

@@ -5,12 +5,16 @@
 //! $-L - L_c \le x < -L$, the linear constriction to the throat half-height
 //! $h_t$ for $-L \le x \le 0$, and the model jet, whose edge spreads as
 //! $h(x) = h_t + x\tan\theta$. The gas state is that of quasi-one-dimensional
-//! isentropic flow at the local area ratio $h(x)/h_t$, and the velocity
-//! carries the transverse component of a slender channel whose streamlines
-//! keep their fraction of the local half-height, $y/h(x) = \text{const}$:
-//! $$v = u\,\frac{y}{h(x)}\,h'(x),$$
-//! so that the flow is tangent to the walls at $|y| = h$ (zero in the
-//! channel, converging in the nozzle, diverging in the jet). The walls of the
+//! isentropic flow at the local area ratio $h(x)/h_t$ (speed $U$, so the
+//! total temperature is conserved), and the velocity points along the
+//! streamlines of a channel that keep their fraction of the local
+//! half-height, $y/h(x) = \text{const}$:
+//! $$(u, v) = U(\cos\varphi, \sin\varphi),\qquad \tan\varphi = \frac{y}{h(x)}\,h'(x),$$
+//! so that the flow is tangent to the walls at $|y| = h$ (parallel in the
+//! channel, converging in the nozzle, diverging in the jet). The area ratio
+//! is that of the cross-section normal to the axis, not to the streamlines:
+//! a quasi-one-dimensional approximation whose error grows with the wall
+//! angle (25° for the AD constriction). The walls of the
 //! channel and of the nozzle are [`Wall`]s for the tracker
 //! ([`NozzleJet::walls`]); outside the jet edge there is no field (a particle
 //! that leaves it ends with `Outcome::LeftField`).
@@ -62,9 +66,11 @@ impl SlitGeometry {
     fn contains(&self, x: &[f64; 2]) -> bool {
         x[0] >= -self.nozzle_length - self.channel_length && x[1].abs() <= self.half_height(x[0])
     }
-    /// Transverse velocity of the slender-channel streamlines.
-    fn transverse(&self, x: &[f64; 2], u: f64) -> f64 {
-        u * x[1] / self.half_height(x[0]) * self.slope(x[0])
+    /// The velocity of speed `speed` along the streamline through `x`.
+    fn velocity(&self, x: &[f64; 2], speed: f64) -> [f64; 2] {
+        let tan = x[1] / self.half_height(x[0]) * self.slope(x[0]);
+        let cos = 1.0 / (1.0 + tan * tan).sqrt();
+        [speed * cos, speed * tan * cos]
     }
     fn walls(&self) -> Vec<Wall> {
         let (l, lc, hi, ht) =
@@ -83,7 +89,25 @@ impl SlitGeometry {
 }
 
 /// $A/A^*$ at Mach `m`.
-pub fn area_ratio(m: f64, gamma: f64) -> f64 {
+///
+/// An error for a Mach number that is not positive and finite or $\gamma \le 1$.
+pub fn area_ratio(m: f64, gamma: f64) -> Result<f64, TrackerError> {
+    check_gamma(gamma)?;
+    if !(m > 0.0 && m.is_finite()) {
+        return Err(TrackerError::InvalidParameter { field: "m", reason: format!("Mach number {m} must be positive") });
+    }
+    Ok(area_ratio_of(m, gamma))
+}
+
+fn check_gamma(gamma: f64) -> Result<(), TrackerError> {
+    if gamma > 1.0 && gamma.is_finite() {
+        Ok(())
+    } else {
+        Err(TrackerError::InvalidParameter { field: "gamma", reason: format!("{gamma} must exceed 1") })
+    }
+}
+
+fn area_ratio_of(m: f64, gamma: f64) -> f64 {
     let e = (gamma + 1.0) / (2.0 * (gamma - 1.0));
     (2.0 / (gamma + 1.0) * (1.0 + 0.5 * (gamma - 1.0) * m * m)).powf(e) / m
 }
@@ -92,11 +116,25 @@ pub fn area_ratio(m: f64, gamma: f64) -> f64 {
 /// branch: Newton on $\ln(A/A^*)$, whose derivative is
 /// $(M^2 - 1)/(M(1 + \tfrac{\gamma-1}{2}M^2))$, safeguarded by the branch's
 /// bracket (bisection where a Newton step would leave it).
-pub fn mach_from_area_ratio(ratio: f64, gamma: f64, supersonic: bool) -> f64 {
+///
+/// An error for a ratio below 1 or not finite, or $\gamma \le 1$; the ratio 1
+/// is the sonic throat.
+pub fn mach_from_area_ratio(ratio: f64, gamma: f64, supersonic: bool) -> Result<f64, TrackerError> {
+    check_gamma(gamma)?;
+    if !(ratio >= 1.0 && ratio.is_finite()) {
+        return Err(TrackerError::InvalidParameter {
+            field: "ratio",
+            reason: format!("A/A* = {ratio} must be at least 1 and finite"),
+        });
+    }
+    Ok(mach_of_area_ratio(ratio, gamma, supersonic))
+}
+
+fn mach_of_area_ratio(ratio: f64, gamma: f64, supersonic: bool) -> f64 {
     if ratio <= 1.0 {
         return 1.0;
     }
-    let f = |m: f64| area_ratio(m, gamma).ln() - ratio.ln();
+    let f = |m: f64| area_ratio_of(m, gamma).ln() - ratio.ln();
     let df = |m: f64| (m * m - 1.0) / (m * (1.0 + 0.5 * (gamma - 1.0) * m * m));
     let (mut lo, mut hi) = if supersonic { (1.0, 2.0) } else { (1e-300, 1.0) };
     if supersonic {
@@ -257,9 +295,9 @@ impl<V: ViscosityLaw> NozzleJet<V> {
         let ratio = self.half_height(x) / self.throat_half_height;
         if x <= 0.0 {
             // The channel (x < -L) has the inlet's area ratio.
-            return mach_from_area_ratio(ratio, self.gamma, false);
+            return mach_of_area_ratio(ratio, self.gamma, false);
         }
-        let m = mach_from_area_ratio(ratio, self.gamma, true);
+        let m = mach_of_area_ratio(ratio, self.gamma, true);
         m.min(self.fully_expanded_mach())
     }
 
@@ -292,7 +330,7 @@ impl<V: ViscosityLaw> FlowField<2> for NozzleJet<V> {
         // A valid field ([`NozzleJet::validate`], called by the tracker) has a positive
         // temperature everywhere, so the viscosity law cannot fail here.
         let mut g = self.at_mach(self.mach(x[0])).ok()?;
-        g.velocity[1] = geo.transverse(x, g.velocity[0]);
+        g.velocity = geo.velocity(x, g.velocity[0]);
         Some(g)
     }
     fn contains(&self, x: &[f64; 2], _t: f64) -> bool {
@@ -312,7 +350,7 @@ impl<V: ViscosityLaw> FlowField<2> for NozzleJet<V> {
 impl<V: ViscosityLaw> NozzleJet<V> {
     /// Distance from the throat at which the jet reaches the back pressure (m).
     pub fn expansion_length(&self) -> f64 {
-        let ar = area_ratio(self.fully_expanded_mach(), self.gamma);
+        let ar = area_ratio_of(self.fully_expanded_mach(), self.gamma);
         self.throat_half_height * (ar - 1.0) / self.spread_angle_deg.to_radians().tan()
     }
 
@@ -405,7 +443,7 @@ impl FlowField<2> for TabulatedNozzleJet {
         } else {
             self.expanded
         };
-        let velocity = [v[1], geo.transverse(x, v[1])];
+        let velocity = geo.velocity(x, v[1]);
         Some(GasState { density: v[0], velocity, pressure: v[2], temperature: v[3], viscosity: v[4] })
     }
     fn contains(&self, x: &[f64; 2], _t: f64) -> bool {
@@ -428,16 +466,18 @@ mod tests {
     #[test]
     fn area_mach_relation_matches_naca_1135() {
         // NACA Report 1135, Table I (gamma = 1.4): A/A* = 2.0 at M = 0.3059 and 2.1972.
-        assert!((mach_from_area_ratio(2.0, 1.4, false) - 0.3059).abs() < 1e-4);
-        assert!((mach_from_area_ratio(2.0, 1.4, true) - 2.1972).abs() < 1e-4);
-        assert!((area_ratio(1.0, 1.4) - 1.0).abs() < 1e-15);
+        assert!((mach_from_area_ratio(2.0, 1.4, false).unwrap() - 0.3059).abs() < 1e-4);
+        assert!((mach_from_area_ratio(2.0, 1.4, true).unwrap() - 2.1972).abs() < 1e-4);
+        assert!((area_ratio(1.0, 1.4).unwrap() - 1.0).abs() < 1e-15);
+        assert!(area_ratio(0.0, 1.4).is_err() && area_ratio(1.0, 1.0).is_err());
+        assert!(mach_from_area_ratio(0.5, 1.4, true).is_err() && mach_from_area_ratio(f64::NAN, 1.4, false).is_err());
         // A/A* = 1.6875 at M = 2 (gamma = 1.4).
-        assert!((area_ratio(2.0, 1.4) - 1.6875).abs() < 1e-12);
+        assert!((area_ratio(2.0, 1.4).unwrap() - 1.6875).abs() < 1e-12);
     }
 
     #[test]
     fn aerosol_deposition_nozzle() {
-        // ad-process.md: 660 mbar total, 293 K, 1.33 mbar chamber, 2.475 mm channel,
+        // The AD set-up (docs/theory/particles.md): 660 mbar total, 293 K, 1.33 mbar chamber, 2.475 mm channel,
         // 0.205 mm throat (half-heights), 4.83 mm constriction.
         let nj = NozzleJet::aerosol_deposition(Keyes::AIR);
         let throat = nj.state(&[0.0, 0.0], 0.0).unwrap();

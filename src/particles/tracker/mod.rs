@@ -175,6 +175,9 @@ pub struct TrackerParams<const D: usize> {
     /// field (the turn of the flow into a nozzle) and fly through it
     /// ballistically; a fraction of the field's smallest feature (half the
     /// throat half-height for a nozzle, an element for a DG field) prevents that.
+    /// The step is capped by `max_travel` over the larger of the particle's and
+    /// the local gas speed; it applies to adaptive steps only (a fixed step is
+    /// the caller's choice).
     pub max_travel: f64,
 }
 
@@ -384,8 +387,16 @@ impl<const D: usize, F: FlowField<D>, S: Surface<D>> BatchSystem for System<'_, 
     fn accept_event(&self, _i: usize, k: usize, _t: f64, y: &[f64]) -> bool {
         self.surfaces.get(k).is_none_or(|w| w.covers(y))
     }
-    fn max_step(&self, _i: usize, _t: f64, y: &[f64]) -> f64 {
-        let speed = y[D..2 * D].iter().map(|v| v * v).sum::<f64>().sqrt();
+    fn max_step(&self, _i: usize, t: f64, y: &[f64]) -> f64 {
+        if self.p.max_travel == f64::INFINITY {
+            return f64::INFINITY;
+        }
+        // The particle moves at most at the larger of its own and the gas speed
+        // (it relaxes towards the gas velocity within the step).
+        let norm = |v: &[f64]| v.iter().map(|c| c * c).sum::<f64>().sqrt();
+        let x: [f64; D] = std::array::from_fn(|k| y[k]);
+        let gas = self.field.state(&x, t).map_or(0.0, |g| norm(&g.velocity));
+        let speed = norm(&y[D..2 * D]).max(gas);
         if speed > 0.0 { self.p.max_travel / speed } else { f64::INFINITY }
     }
 }

@@ -1,7 +1,7 @@
 //! Impact statistics: histograms along each surface and outcome fractions.
 
 use super::surfaces::Surface;
-use super::{ImpactRecord, Outcome};
+use super::{ImpactRecord, Outcome, TrackerError};
 use serde::{Deserialize, Serialize};
 
 /// Impacts along one surface, binned along its first axis $\mathbf e_1$.
@@ -41,12 +41,21 @@ impl WallHistogram {
 /// Histograms of impacts along every surface, `bin_width` (m) wide, over
 /// `[0, extent]` of the first surface axis (the study uses 75 bins of 0.1 mm
 /// on the substrate face). Impacts outside the range land in the end bins.
+/// An error for a bin width that is not positive and finite, or more than
+/// 10^7 bins on a surface.
 pub fn histograms<const D: usize, S: Surface<D>>(
     surfaces: &[S],
     impacts: &[ImpactRecord],
     bin_width: f64,
-) -> Vec<WallHistogram> {
-    surfaces
+) -> Result<Vec<WallHistogram>, TrackerError> {
+    let bad = |reason: String| TrackerError::InvalidParameter { field: "bin_width", reason };
+    if !(bin_width > 0.0 && bin_width.is_finite()) {
+        return Err(bad(format!("{bin_width} m must be positive and finite")));
+    }
+    if let Some(s) = surfaces.iter().find(|s| !(s.extent() / bin_width <= 1e7)) {
+        return Err(bad(format!("{bin_width} m gives more than 1e7 bins on `{}` ({} m)", s.tag(), s.extent())));
+    }
+    Ok(surfaces
         .iter()
         .enumerate()
         .map(|(w, surface)| {
@@ -75,7 +84,7 @@ pub fn histograms<const D: usize, S: Surface<D>>(
                 mean_tangential_velocity: vt,
             }
         })
-        .collect()
+        .collect())
 }
 
 /// Fractions of outcomes.

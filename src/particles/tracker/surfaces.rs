@@ -4,8 +4,9 @@
 //! A surface has a unit normal $\mathbf n$ pointing into the fluid and two
 //! in-surface axes $\mathbf e_1, \mathbf e_2$ (in 2-D $\mathbf e_2 = 0$). A wall
 //! event is the signed distance $g = \mathbf n\cdot(\mathbf x - \mathbf x_0)$,
-//! counted only when it decreases through zero (arrival from the fluid side)
-//! and accepted only where the crossing point lies on the surface
+//! counted when it crosses zero from either side (a wall is solid both ways;
+//! the normal fixes only the sign conventions of the impact record) and
+//! accepted only where the crossing point lies on the surface
 //! ([`Surface::covers`]). Impact positions are the coordinates
 //! $(\mathbf e_1\cdot(\mathbf x - \mathbf x_0),\ \mathbf e_2\cdot(\mathbf x - \mathbf x_0))$.
 
@@ -118,8 +119,12 @@ pub struct Plane {
 impl Plane {
     /// The plane through `point` with fluid-side normal `normal`; `axis` fixes
     /// $\mathbf e_1$ and `extent` (m) the histogram range along it. `None` if the
-    /// normal is zero or `axis` is parallel to it.
+    /// normal is zero, `axis` is parallel to it, `point` is not finite or
+    /// `extent` is not positive and finite.
     pub fn new(point: [f64; 3], normal: [f64; 3], axis: [f64; 3], extent: f64, tag: &str) -> Option<Self> {
+        if !(extent > 0.0 && extent.is_finite() && point.iter().all(|c| c.is_finite())) {
+            return None;
+        }
         let normal = normalised(normal)?;
         let a = dot(&axis, &normal);
         let e1 = normalised(std::array::from_fn(|k| axis[k] - a * normal[k]))?;
