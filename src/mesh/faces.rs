@@ -63,7 +63,7 @@ pub struct BoundaryFace {
     pub element: usize,
     /// Its local face number.
     pub local: usize,
-    /// Index into [`UnstructuredMesh::boundary_tags`].
+    /// Index into [`UnstructuredMesh::boundary_tags`](super::UnstructuredMesh::boundary_tags).
     pub tag: usize,
 }
 
@@ -72,14 +72,14 @@ pub struct BoundaryFace {
 pub enum FaceLink {
     /// Interior face `face`, this element being side `side` (0 or 1).
     Interior {
-        /// Index into [`UnstructuredMesh::interior_faces`].
+        /// Index into [`UnstructuredMesh::interior_faces`](super::UnstructuredMesh::interior_faces).
         face: usize,
         /// Which side of it.
         side: usize,
     },
     /// Boundary face `index`.
     Boundary {
-        /// Index into [`UnstructuredMesh::boundary_faces`].
+        /// Index into [`UnstructuredMesh::boundary_faces`](super::UnstructuredMesh::boundary_faces).
         index: usize,
     },
 }

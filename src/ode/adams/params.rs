@@ -61,7 +61,7 @@ pub enum StiffnessPolicy {
     Ignore,
     /// Count stability-limited steps in [`AbmStats::stiff_steps`].
     Detect,
-    /// Return [`OdeError::Stiff`].
+    /// Return [`OdeError::Stiff`](crate::ode::OdeError::Stiff).
     Fail,
 }
 
@@ -136,6 +136,6 @@ impl AbmStats {
 pub enum AbmOutcome {
     /// The end time was reached.
     Reached,
-    /// An event with [`EventAction::Stop`] fired.
+    /// An event with [`EventAction::Stop`](crate::ode::EventAction::Stop) fired.
     Event(EventHit),
 }

@@ -19,7 +19,7 @@ pub struct AdamsBashforthMoulton {
     stiff_run: u32,
     ws: Workspace,
     stats: AbmStats,
-    /// Events with [`EventAction::Continue`] recorded so far.
+    /// Events with [`EventAction::Continue`](crate::ode::EventAction::Continue) recorded so far.
     pub recorded_events: Vec<EventHit>,
 }
 
