@@ -190,6 +190,24 @@ fn strength_parameters_and_states_are_checked() {
     assert!(matches!(bad.flow_stress(&ok), Err(MaterialError::InvalidParameter { field: "hel", .. })));
 }
 
+/// Under strong compression Johnson–Cook's exp(D3 σ*) overflows: the failure
+/// strain is infinite and no damage accumulates (a finiteness check there made
+/// the update fail after a few thousand compression steps; found by the
+/// `materials` bench).
+#[test]
+fn strong_compression_accumulates_no_damage() {
+    let c = cards::ofhc_copper();
+    let ef = c.strength.failure_strain(&input(0.0, 1.0, 298.0), -2000.0).unwrap().unwrap();
+    assert_eq!(ef, f64::INFINITY);
+    let rate = 1e6;
+    let grad = [[-rate, 0.5 * rate, 0.0], [0.0, 0.2 * rate, 0.0], [0.0, 0.0, 0.1 * rate]];
+    let mut pt = MaterialPoint::<f64>::at_rest(c.eos.rho0, 298.0).unwrap();
+    for _ in 0..10_000 {
+        update_material_point(&c.eos, &c.strength, &c.thermal, &grad, 1e-4 / rate, &mut pt).unwrap();
+    }
+    assert!(pt.damage < 1.0 && pt.plastic_strain > 0.0, "{pt:?}");
+}
+
 #[test]
 fn the_point_update_checks_its_step_and_state() {
     let c = cards::ofhc_copper();
@@ -277,7 +295,8 @@ proptest! {
                 prop_assert!(y.is_finite() && y >= 0.0, "{}: {y} at {s:?}", c.strength.name);
             }
             if let Ok(Some(ef)) = c.strength.failure_strain(&s, triax) {
-                prop_assert!(ef.is_finite() && ef > 0.0, "{}: {ef}", c.strength.name);
+                // Infinite is the no-damage limit under strong compression (see the test below).
+                prop_assert!(ef > 0.0, "{}: {ef}", c.strength.name);
             }
         }
         for c in [cards::alumina_ad995(), cards::silicon_carbide()] {

@@ -88,9 +88,15 @@ fn an_unstable_run_stops_before_overflow() {
     assert!((y[0] / 20f64.exp() - 1.0).abs() < 1e-6);
     // And can be turned off.
     let mut rk = ExplicitRungeKutta::new(ButcherTableau::rk4(), 1);
-    rk.set_growth_limit(Some(10.0));
+    for bad in [0.5, 1.0, f64::NAN, f64::INFINITY, -10.0] {
+        assert!(
+            matches!(rk.set_growth_limit(Some(bad)), Err(OdeError::InvalidParameter { field: "growth_limit", .. })),
+            "{bad}"
+        );
+    }
+    rk.set_growth_limit(Some(10.0)).unwrap();
     assert!(matches!(rk.integrate(&mut grow, &mut [1.0], 0.0, 20.0, 0.01, None), Err(OdeError::Diverged { .. })));
-    rk.set_growth_limit(None);
+    rk.set_growth_limit(None).unwrap();
     assert!(rk.integrate(&mut grow, &mut [1.0], 0.0, 20.0, 0.01, None).is_ok());
 }
 
@@ -119,6 +125,11 @@ fn the_system_step_limit_caps_adaptive_steps() {
         abm.stats().steps
     };
     let (free, capped) = (run(f64::INFINITY), run(0.1));
+    for cap in [0.0, -0.1, f64::NAN] {
+        let mut abm = AdamsBashforthMoulton::new(1, AbmParams::adaptive(1e-8, 1e-8)).unwrap();
+        let err = abm.integrate(&mut Drift { cap }, 0.0, &mut [0.0], 10.0, None).unwrap_err();
+        assert!(matches!(err, OdeError::InvalidParameter { field: "max_step", .. }), "{cap}: {err}");
+    }
     assert!(free < 30, "{free} steps without a cap");
     assert!(capped >= 100, "{capped} steps with the cap 0.1 over [0, 10]");
     // A nonsensical step range is refused.

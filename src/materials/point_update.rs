@@ -240,25 +240,26 @@ pub fn update_material_point<T: Real, E: EquationOfState, S: StrengthModel>(
         pressure: p_est,
         damage: old.damage,
     };
-    let y0 = strength.flow_stress(&state(old.plastic_strain, total_rate))?;
+    // Model and state were checked above: the formulas alone from here on (the
+    // final finiteness check catches an overflow).
+    let y0 = strength.flow_stress_unchecked(&state(old.plastic_strain, total_rate));
     let mut info = PointUpdateInfo::default();
     let (s_new, dep, sy) = if s_eq_tr.value() <= y0.value() {
         (s_tr, T::zero(), y0)
     } else {
         // 3. Radial return: f(x) = s_eq_tr - 3 G x - sigma_y(eps + x, x/dt) = 0 on [0, s_eq_tr/(3G)].
-        let f = |x: T| -> Result<T, MaterialError> {
-            Ok(s_eq_tr - T::c(3.0) * g * x - strength.flow_stress(&state(old.plastic_strain + x, x / dt))?)
-        };
-        let (mut a, mut fa) = (T::zero(), f(T::zero())?);
+        let f =
+            |x: T| s_eq_tr - T::c(3.0) * g * x - strength.flow_stress_unchecked(&state(old.plastic_strain + x, x / dt));
+        let (mut a, mut fa) = (T::zero(), f(T::zero()));
         let mut b = s_eq_tr / (T::c(3.0) * g);
-        let mut fb = f(b)?;
+        let mut fb = f(b);
         let mut x = b;
         if fa.value() > 0.0 && fb.value() < 0.0 {
             let tol = 1e-13 * b.value().max(f64::MIN_POSITIVE);
             for it in 0..200 {
                 info.iterations = it + 1;
                 let c = (a * fb - b * fa) / (fb - fa);
-                let fc = f(c)?;
+                let fc = f(c);
                 x = c;
                 if fc.value() == 0.0 {
                     break;
@@ -297,7 +298,7 @@ pub fn update_material_point<T: Real, E: EquationOfState, S: StrengthModel>(
     let mut damage = old.damage;
     if dep.value() > 0.0 {
         let triax = if sy.value() > 0.0 { -p_est / sy } else { T::zero() };
-        if let Some(ef) = strength.failure_strain(&state(eps_new, dep / dt), triax)? {
+        if let Some(ef) = strength.failure_strain_unchecked(&state(eps_new, dep / dt), triax) {
             damage = (damage + dep / ef).min(T::one());
         }
     }
@@ -306,8 +307,8 @@ pub fn update_material_point<T: Real, E: EquationOfState, S: StrengthModel>(
     if let Some((beta, k1)) = strength.bulking()
         && damage.value() > old.damage.value()
     {
-        let before = strength.flow_stress(&StrengthInput { damage: old.damage, ..state(eps_new, dep / dt) })?;
-        let after = strength.flow_stress(&StrengthInput { damage, ..state(eps_new, dep / dt) })?;
+        let before = strength.flow_stress_unchecked(&StrengthInput { damage: old.damage, ..state(eps_new, dep / dt) });
+        let after = strength.flow_stress_unchecked(&StrengthInput { damage, ..state(eps_new, dep / dt) });
         let du = (before * before - after * after) / (T::c(6.0) * g);
         if du.value() > 0.0 {
             let mu = rho / T::c(eos.reference_density()) - T::one();

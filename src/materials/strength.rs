@@ -27,6 +27,15 @@ fn finite_result<T: Real>(material: &str, quantity: &'static str, v: T) -> Resul
     Ok(v)
 }
 
+/// A failure strain: positive, and infinite where the model accumulates no
+/// damage (Johnson–Cook under strong compression, where $e^{D_3\sigma^*}$
+/// overflows); NaN is an error.
+fn failure_strain_result<T: Real>(material: &str, ef: T) -> Result<Option<T>, MaterialError> {
+    let v = ef.value();
+    input(material, "failure strain", v, v > 0.0, "> 0 (infinite: no damage)")?;
+    Ok(Some(ef))
+}
+
 impl<T: Real> StrengthInput<T> {
     /// Checks the state for `material`: plastic strain and strain rate
     /// non-negative and finite, temperature positive and finite, pressure
@@ -55,17 +64,35 @@ pub trait StrengthModel: Send + Sync {
     fn shear_modulus(&self) -> f64;
     /// Checks the parameters: an error naming the first one out of its range.
     fn validate(&self) -> Result<(), MaterialError>;
-    /// Flow stress $\sigma_y \ge 0$ (Pa); an error for invalid parameters or
-    /// an invalid state ([`StrengthInput::check`]).
-    fn flow_stress<T: Real>(&self, s: &StrengthInput<T>) -> Result<T, MaterialError>;
-    /// Failure strain $\varepsilon_f > 0$ at stress triaxiality $\sigma_m/\sigma_{eq}$,
-    /// or `None` without damage; an error for invalid parameters, state or a
-    /// non-finite triaxiality.
+    /// The flow-stress formula for a validated model and state, without the
+    /// checks: what a model implements. Callers use
+    /// [`StrengthModel::flow_stress`]; the material-point update, which checks
+    /// model and state once, calls this in its radial-return iteration.
+    fn flow_stress_unchecked<T: Real>(&self, s: &StrengthInput<T>) -> T;
+    /// The failure-strain formula (`None` without damage) for a validated
+    /// model, state and finite triaxiality, without the checks.
+    fn failure_strain_unchecked<T: Real>(&self, _s: &StrengthInput<T>, _triaxiality: T) -> Option<T> {
+        None
+    }
+    /// Flow stress $\sigma_y \ge 0$ (Pa); an error for invalid parameters
+    /// ([`StrengthModel::validate`]), an invalid state ([`StrengthInput::check`])
+    /// or a state that overflows the model.
+    fn flow_stress<T: Real>(&self, s: &StrengthInput<T>) -> Result<T, MaterialError> {
+        self.validate()?;
+        s.check(self.name())?;
+        finite_result(self.name(), "flow stress (Pa)", self.flow_stress_unchecked(s))
+    }
+    /// Failure strain $\varepsilon_f > 0$ (infinite: no damage) at stress
+    /// triaxiality $\sigma_m/\sigma_{eq}$, or `None` without damage; an error
+    /// for invalid parameters, state or a non-finite triaxiality.
     fn failure_strain<T: Real>(&self, s: &StrengthInput<T>, triaxiality: T) -> Result<Option<T>, MaterialError> {
         self.validate()?;
         s.check(self.name())?;
         input(self.name(), "triaxiality", triaxiality.value(), triaxiality.is_finite(), "finite")?;
-        Ok(None)
+        match self.failure_strain_unchecked(s, triaxiality) {
+            Some(ef) => failure_strain_result(self.name(), ef),
+            None => Ok(None),
+        }
     }
     /// Most negative pressure the material sustains (Pa, ≤ 0) at damage `d`.
     fn min_pressure(&self, _d: f64) -> f64 {
@@ -99,10 +126,8 @@ impl StrengthModel for ElasticPerfectlyPlastic {
         positive(&self.name, "shear_modulus", self.shear_modulus)?;
         non_negative(&self.name, "yield_stress", self.yield_stress)
     }
-    fn flow_stress<T: Real>(&self, s: &StrengthInput<T>) -> Result<T, MaterialError> {
-        self.validate()?;
-        s.check(&self.name)?;
-        Ok(T::c(self.yield_stress))
+    fn flow_stress_unchecked<T: Real>(&self, _s: &StrengthInput<T>) -> T {
+        T::c(self.yield_stress)
     }
 }
 
@@ -193,28 +218,23 @@ impl StrengthModel for JohnsonCook {
         }
         Ok(())
     }
-    fn flow_stress<T: Real>(&self, s: &StrengthInput<T>) -> Result<T, MaterialError> {
-        self.validate()?;
-        s.check(&self.name)?;
+    fn flow_stress_unchecked<T: Real>(&self, s: &StrengthInput<T>) -> T {
         if s.damage.value() >= 1.0 {
-            return Ok(T::zero());
+            return T::zero();
         }
         let eps = s.plastic_strain;
         let hard = T::c(self.a) + T::c(self.b) * if eps.value() > 0.0 { eps.powf(self.n) } else { T::zero() };
         let rate = T::one() + T::c(self.c) * self.log_rate(s.strain_rate);
         let ts = self.homologous(s.temperature);
         let thermal = T::one() - if ts.value() > 0.0 { ts.powf(self.m) } else { T::zero() };
-        finite_result(&self.name, "flow stress (Pa)", hard * rate * thermal)
+        hard * rate * thermal
     }
-    fn failure_strain<T: Real>(&self, s: &StrengthInput<T>, triax: T) -> Result<Option<T>, MaterialError> {
-        self.validate()?;
-        s.check(&self.name)?;
-        input(&self.name, "triaxiality", triax.value(), triax.is_finite(), "finite")?;
-        let Some(d) = self.damage else { return Ok(None) };
+    fn failure_strain_unchecked<T: Real>(&self, s: &StrengthInput<T>, triax: T) -> Option<T> {
+        let d = self.damage?;
         let ef = (T::c(d.d1) + T::c(d.d2) * (T::c(d.d3) * triax).exp())
             * (T::one() + T::c(d.d4) * self.log_rate(s.strain_rate))
             * (T::one() + T::c(d.d5) * self.homologous(s.temperature));
-        finite_result(&self.name, "failure strain", ef.max(T::c(1e-6))).map(Some)
+        Some(ef.max(T::c(1e-6)))
     }
     fn min_pressure(&self, d: f64) -> f64 {
         if d >= 1.0 { 0.0 } else { f64::NEG_INFINITY }
@@ -325,22 +345,17 @@ impl StrengthModel for JohnsonHolmquist2 {
         positive(name, "k1", self.k1)?;
         positive(name, "rate_ref", self.rate_ref)
     }
-    fn flow_stress<T: Real>(&self, s: &StrengthInput<T>) -> Result<T, MaterialError> {
-        self.validate()?;
-        s.check(&self.name)?;
+    fn flow_stress_unchecked<T: Real>(&self, s: &StrengthInput<T>) -> T {
         let ps = s.pressure / T::c(self.p_hel);
         let d = s.damage;
         let si = self.intact(ps, s.strain_rate);
         let sf = self.fractured(ps, s.strain_rate);
-        finite_result(&self.name, "flow stress (Pa)", ((si - d * (si - sf)) * T::c(self.sigma_hel())).max(T::zero()))
+        ((si - d * (si - sf)) * T::c(self.sigma_hel())).max(T::zero())
     }
-    fn failure_strain<T: Real>(&self, s: &StrengthInput<T>, triax: T) -> Result<Option<T>, MaterialError> {
-        self.validate()?;
-        s.check(&self.name)?;
-        input(&self.name, "triaxiality", triax.value(), triax.is_finite(), "finite")?;
+    fn failure_strain_unchecked<T: Real>(&self, s: &StrengthInput<T>, _triax: T) -> Option<T> {
         let x = s.pressure / T::c(self.p_hel) + T::c(self.tensile_strength / self.p_hel);
         let ef = if x.value() > 0.0 { T::c(self.d1) * x.powf(self.d2) } else { T::zero() };
-        finite_result(&self.name, "failure strain", ef.max(T::c(self.eps_f_min.max(1e-12)))).map(Some)
+        Some(ef.max(T::c(self.eps_f_min.max(1e-12))))
     }
     fn min_pressure(&self, d: f64) -> f64 {
         -self.tensile_strength * (1.0 - d.clamp(0.0, 1.0))

@@ -68,8 +68,9 @@ impl ExponentialRk2 {
 
     /// The growth limit of [`ExponentialRk2::integrate`] (default
     /// [`super::DEFAULT_GROWTH_LIMIT`]; `None`: no growth check).
-    pub fn set_growth_limit(&mut self, factor: Option<f64>) {
-        self.growth_limit = factor;
+    pub fn set_growth_limit(&mut self, factor: Option<f64>) -> Result<(), OdeError> {
+        self.growth_limit = super::check_growth_factor(factor)?;
+        Ok(())
     }
 
     /// Counters since construction.
@@ -125,10 +126,11 @@ impl ExponentialRk2 {
         t1: f64,
         dt: f64,
     ) -> Result<IntegrationStats, OdeError> {
-        super::check_size(self.a.len(), y.len())?;
         let before = self.stats;
-        let bound = super::growth_bound(y, self.growth_limit);
-        super::equal_steps(t0, t1, dt, |t, h| self.step_bounded(sys, t, y, h, bound).map(|_| ()))?;
+        let (n, growth) = (self.a.len(), self.growth_limit);
+        super::equal_steps(y, n, growth, (t0, t1, dt), |y, t, h, bound| {
+            self.step_bounded(sys, t, y, h, bound).map(|_| ())
+        })?;
         Ok(super::stats_since(self.stats, before))
     }
 }

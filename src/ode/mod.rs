@@ -48,7 +48,8 @@ pub trait OdeSystem {
     /// limit). The adaptive Adams integrator caps its steps by it, so that a
     /// system can keep steps from jumping over features that a region of
     /// exactly zero error estimate would let them skip (the particle tracker
-    /// limits the distance travelled per step).
+    /// limits the distance travelled per step). A limit that is not positive
+    /// (zero, negative, NaN) is an error of the integration.
     fn max_step(&self, _t: f64, _y: &[f64]) -> f64 {
         f64::INFINITY
     }
@@ -239,19 +240,36 @@ pub(crate) fn check_step(t: f64, h: f64) -> Result<(), OdeError> {
     Ok(())
 }
 
-/// Runs `step(t, h)` over $[t_0, t_1]$ in $\lceil (t_1 - t_0)/\Delta t\rceil$ equal
-/// steps of at most `dt` (equal steps keep convergence studies clean).
+/// A growth factor for `set_growth_limit`: `None`, or above 1 and finite.
+pub(crate) fn check_growth_factor(factor: Option<f64>) -> Result<Option<f64>, OdeError> {
+    match factor {
+        Some(g) if !(g > 1.0 && g.is_finite()) => Err(OdeError::InvalidParameter {
+            field: "growth_limit",
+            reason: format!("{g} must exceed 1 and be finite (None: no growth check)"),
+        }),
+        _ => Ok(factor),
+    }
+}
+
+/// The fixed-step driver of the Runge–Kutta and exponential integrators:
+/// checks that `y` has the integrator's size `n`, then runs
+/// `step(y, t, h, bound)` over $[t_0, t_1]$ in $\lceil (t_1 - t_0)/\Delta t\rceil$
+/// equal steps of at most `dt` (equal steps keep convergence studies clean),
+/// with the growth bound of `growth` on the initial state.
 pub(crate) fn equal_steps(
-    t0: f64,
-    t1: f64,
-    dt: f64,
-    mut step: impl FnMut(f64, f64) -> Result<(), OdeError>,
+    y: &mut [f64],
+    n: usize,
+    growth: Option<f64>,
+    (t0, t1, dt): (f64, f64, f64),
+    mut step: impl FnMut(&mut [f64], f64, f64, (f64, f64)) -> Result<(), OdeError>,
 ) -> Result<(), OdeError> {
+    check_size(n, y.len())?;
     check_interval(t0, t1, dt)?;
-    let n = ((t1 - t0) / dt * (1.0 - 1e-12)).ceil().max(1.0) as u64;
-    let h = (t1 - t0) / n as f64;
-    for i in 0..n {
-        step(t0 + i as f64 * h, h)?;
+    let bound = growth_bound(y, growth);
+    let steps = ((t1 - t0) / dt * (1.0 - 1e-12)).ceil().max(1.0) as u64;
+    let h = (t1 - t0) / steps as f64;
+    for i in 0..steps {
+        step(y, t0 + i as f64 * h, h, bound)?;
     }
     Ok(())
 }

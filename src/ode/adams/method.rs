@@ -258,6 +258,12 @@ fn attempt<S: OdeSystem>(
     let mut h = *v.h * dir;
     if matches!(m.p.control, StepControl::Adaptive { .. }) {
         let cap = sys.max_step(t, v.y);
+        if !(cap > 0.0) {
+            return Err(OdeError::InvalidParameter {
+                field: "max_step",
+                reason: format!("the system's step limit {cap:e} s at t = {t:e} s is not positive"),
+            });
+        }
         if h.abs() > cap {
             h = cap * dir;
         }

@@ -1,8 +1,8 @@
 //! Explicit Runge–Kutta integration by Butcher tableau, fixed step.
 
 use crate::ode::{
-    ButcherTableau, DEFAULT_GROWTH_LIMIT, IntegrationStats, OdeError, OdeSystem, StageHook, check_bounded, check_size,
-    check_step, equal_steps, growth_bound, stats_since,
+    ButcherTableau, DEFAULT_GROWTH_LIMIT, IntegrationStats, OdeError, OdeSystem, StageHook, check_bounded,
+    check_growth_factor, check_size, check_step, equal_steps, stats_since,
 };
 
 /// An explicit Runge–Kutta integrator with its stage storage ($s + 1$
@@ -31,8 +31,9 @@ impl ExplicitRungeKutta {
 
     /// The growth limit of [`ExplicitRungeKutta::integrate`] and the adaptive
     /// driver (default [`DEFAULT_GROWTH_LIMIT`]; `None`: no growth check).
-    pub fn set_growth_limit(&mut self, factor: Option<f64>) {
-        self.growth_limit = factor;
+    pub fn set_growth_limit(&mut self, factor: Option<f64>) -> Result<(), OdeError> {
+        self.growth_limit = check_growth_factor(factor)?;
+        Ok(())
     }
 
     /// The method.
@@ -142,10 +143,9 @@ impl ExplicitRungeKutta {
         dt: f64,
         mut hook: Option<StageHook<'_>>,
     ) -> Result<IntegrationStats, OdeError> {
-        check_size(self.stage.len(), y.len())?;
         let before = self.stats;
-        let bound = growth_bound(y, self.growth_limit);
-        equal_steps(t0, t1, dt, |t, h| {
+        let (n, growth) = (self.stage.len(), self.growth_limit);
+        equal_steps(y, n, growth, (t0, t1, dt), |y, t, h, bound| {
             self.step_bounded(sys, t, y, h, hook.as_deref_mut().map(|f| f as StageHook<'_>), bound)
         })?;
         Ok(stats_since(self.stats, before))

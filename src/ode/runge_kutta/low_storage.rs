@@ -10,8 +10,8 @@
 //! 2N-storage Runge–Kutta schemes*, NASA TM-109112 (1994).
 
 use crate::ode::{
-    ButcherTableau, DEFAULT_GROWTH_LIMIT, IntegrationStats, OdeError, OdeSystem, StageHook, check_bounded, check_size,
-    check_step, equal_steps, growth_bound, stats_since,
+    ButcherTableau, DEFAULT_GROWTH_LIMIT, IntegrationStats, OdeError, OdeSystem, StageHook, check_bounded,
+    check_growth_factor, check_size, check_step, equal_steps, stats_since,
 };
 
 /// A 2N-storage Runge–Kutta scheme with its registers.
@@ -110,8 +110,9 @@ impl LowStorageRk {
 
     /// The growth limit of [`LowStorageRk::integrate`] (default
     /// [`DEFAULT_GROWTH_LIMIT`]; `None`: no growth check).
-    pub fn set_growth_limit(&mut self, factor: Option<f64>) {
-        self.growth_limit = factor;
+    pub fn set_growth_limit(&mut self, factor: Option<f64>) -> Result<(), OdeError> {
+        self.growth_limit = check_growth_factor(factor)?;
+        Ok(())
     }
 
     /// One step of size `h` > 0 from `(t, y)`, in place; an error for a state
@@ -167,10 +168,9 @@ impl LowStorageRk {
         dt: f64,
         mut hook: Option<StageHook<'_>>,
     ) -> Result<IntegrationStats, OdeError> {
-        check_size(self.f.len(), y.len())?;
         let before = self.stats;
-        let bound = growth_bound(y, self.growth_limit);
-        equal_steps(t0, t1, dt, |t, h| {
+        let (n, growth) = (self.f.len(), self.growth_limit);
+        equal_steps(y, n, growth, (t0, t1, dt), |y, t, h, bound| {
             self.step_bounded(sys, t, y, h, hook.as_deref_mut().map(|f| f as StageHook<'_>), bound)
         })?;
         Ok(stats_since(self.stats, before))
