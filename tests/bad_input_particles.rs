@@ -181,6 +181,15 @@ fn tracker_traps_are_errors_or_outcomes() {
             .to_string()
             .contains("gamma")
     );
+    // A NaN or non-positive step limit, a NaN box corner.
+    for max_travel in [f64::NAN, 0.0, -1e-3] {
+        let err =
+            track(&field, &reversed, p, &[start([0.0, 0.0], [0.0, 0.0])], TrackerParams { max_travel, ..params() });
+        assert!(err.unwrap_err().to_string().contains("max_travel"), "{max_travel}");
+    }
+    let nan_box = TrackerParams { domain_lower: [f64::NAN, -1.0], ..params() };
+    assert!(track(&field, &reversed, p, &[start([0.0, 0.0], [0.0, 0.0])], nan_box).is_err());
+    assert_eq!(kinspray::particles::tracker::outcome_fractions(&[], 2).left_domain, 0.0);
     // The documented default: Loth drag, no box, 1 s.
     let d = TrackerParams::<2>::default();
     assert_eq!(

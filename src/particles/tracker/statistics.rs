@@ -103,7 +103,8 @@ pub struct OutcomeFractions {
 }
 
 /// Fractions of outcomes over `n_surfaces` surfaces (the `hit` list grows if
-/// an outcome names a surface beyond `n_surfaces`). The fractions sum to 1.
+/// an outcome names a surface beyond `n_surfaces`). The fractions sum to 1
+/// (all are 0 for an empty list).
 pub fn outcome_fractions(outcomes: &[Outcome], n_surfaces: usize) -> OutcomeFractions {
     let n = outcomes.len().max(1) as f64;
     let mut f =
