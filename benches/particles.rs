@@ -71,7 +71,7 @@ fn benches(c: &mut Criterion) {
                 pressure: 3e4,
             })
         });
-        let field = EulerDgField::new(&dg, &u, Keyes::AIR).expect("solution of dg");
+        let field = EulerDgField::new(dg.space(), *dg.law(), &u, Keyes::AIR).expect("solution of dg");
         let name = if perturbed { "dg N=3 perturbed" } else { "dg N=3 cartesian" };
         g.bench_function(name, |b| b.iter(|| sum_states(&field, &points)));
     }

@@ -46,13 +46,13 @@ fn wrong_sizes_are_errors_not_panics() {
     );
     assert!(matches!(dg.rhs(&u, 0.0, &mut du[1..]), Err(DgError::SizeMismatch { what: "du", .. })));
     assert!(dg.max_dt(&foreign, 0.0, 0.5).is_err());
-    assert!(dg.errors(&foreign, 0.0, |_, _| [0.0; 4]).is_err());
-    assert!(dg.integral(&foreign).is_err());
+    assert!(dg.space().errors(&foreign, 0.0, |_, _| [0.0; 4]).is_err());
+    assert!(dg.space().integral(&foreign).is_err());
     // As an ODE system: a flat state that is not whole nodes.
     let y = vec![1.0; u.len() * 4 + 1];
     let mut dy = vec![0.0; y.len()];
     assert!(matches!(OdeSystem::rhs(&mut dg, 0.0, &y, &mut dy), Err(DgError::SizeMismatch { .. })));
-    let sampler = kinspray::dg::Sampler::new(&dg);
+    let sampler = kinspray::dg::Sampler::new(dg.space());
     assert!(sampler.sample(&foreign, &[0.5, 0.5]).is_err());
     assert!(sampler.sample(&u, &[0.5, 0.5]).unwrap().is_some());
     let outside = kinspray::dg::Location { element: 0, reference: [2.0, 0.0] };

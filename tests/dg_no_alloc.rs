@@ -76,7 +76,7 @@ fn rhs_does_not_allocate() {
         const CALLS: usize = 40;
         let allowed = |n: usize| match par {
             Parallelism::Serial => n == 0,
-            Parallelism::Rayon => n < CALLS,
+            _ => n < CALLS,
         };
         let n = count(|| {
             for k in 0..CALLS {

@@ -147,7 +147,7 @@ fn totals_are_conserved_to_round_off_with_periodic_boundaries() {
         let mut dg = Dg::new(mesh, Burgers::<2>::new(), Rusanov, v, BoundaryConditions::new(), params).unwrap();
         let u0 =
             dg.project(|x| [1.0 + 0.5 * (std::f64::consts::PI * x[0]).sin() * (std::f64::consts::PI * x[1]).cos()]);
-        let total0 = dg.integral(&u0).unwrap()[0];
+        let total0 = dg.space().integral(&u0).unwrap()[0];
         let dt = dg.max_dt(&u0, 0.0, 0.5).unwrap();
         let mut y: Vec<f64> = u0.as_flattened().to_vec();
         let mut du = vec![[0.0]; u0.len()];
@@ -158,7 +158,7 @@ fn totals_are_conserved_to_round_off_with_periodic_boundaries() {
         });
         rk.integrate(&mut sys, &mut y, 0.0, 100.0 * dt, dt, None).unwrap();
         let u = y.as_chunks::<1>().0;
-        (dg.integral(u).unwrap()[0] - total0).abs() / total0.abs()
+        (dg.space().integral(u).unwrap()[0] - total0).abs() / total0.abs()
     }
     // 100 steps x 5 stages, each adding O(ε) per node: 1e-13 relative.
     let weak = drift(&mesh, WeakForm);

@@ -38,7 +38,7 @@ fn polynomials_of_the_element_space_are_reproduced_exactly() {
     let p =
         |x: &[f64; 2]| 1.0 + x[0] - 2.0 * x[1] + x[0] * x[0] * x[1] - 0.5 * x[0].powi(3) + x[1].powi(3) * x[0].powi(2);
     let u = d.project(|x| [p(x)]);
-    let s = Sampler::new(&d);
+    let s = Sampler::new(d.space());
     for x in points::<2>(500, 0.0, 1.0, 1).iter().map(|q| [-1.0 + 3.0 * q[0], 1.5 * q[1]]) {
         let v = s.sample(&u, &x).unwrap().expect("inside")[0];
         assert!((v - p(&x)).abs() <= 1e-12 * (1.0 + p(&x).abs()), "at {x:?}: {v} vs {}", p(&x));
@@ -47,7 +47,7 @@ fn polynomials_of_the_element_space_are_reproduced_exactly() {
     let d = dg(&mesh, 2);
     let q = |x: &[f64; 3]| x[0] * x[0] * x[1] - x[2] * x[1] * x[1] + 3.0 * x[0] * x[1] * x[2];
     let u = d.project(|x| [q(x)]);
-    let s = Sampler::new(&d);
+    let s = Sampler::new(d.space());
     for x in points::<3>(300, 0.0, 1.0, 2).iter().map(|r| [r[0], 2.0 * r[1], 0.5 * r[2]]) {
         assert!((s.sample(&u, &x).unwrap().unwrap()[0] - q(&x)).abs() <= 1e-12);
     }
@@ -60,8 +60,8 @@ fn the_inverse_map_is_exact_on_perturbed_meshes() {
     mesh2.perturb(0.25, 5).unwrap();
     for degree in [1, 3, 5] {
         let d = dg(&mesh2, degree);
-        let s = Sampler::new(&d);
-        let coords: Vec<[f64; 2]> = d.node_coordinates().to_vec();
+        let s = Sampler::new(d.space());
+        let coords: Vec<[f64; 2]> = d.space().node_coordinates().to_vec();
         for x in points::<2>(400, 0.0, 1.0, 3) {
             let at = s.locate(&x).expect("inside");
             assert!(at.reference.iter().all(|v| v.abs() <= 1.0));
@@ -79,8 +79,8 @@ fn the_inverse_map_is_exact_on_perturbed_meshes() {
     let mut mesh3 = CartesianMesh::<3>::cube(0.0, 1.0, 3, true).build().unwrap();
     mesh3.perturb(0.2, 9).unwrap();
     let d = dg(&mesh3, 2);
-    let s = Sampler::new(&d);
-    let coords: Vec<[f64; 3]> = d.node_coordinates().to_vec();
+    let s = Sampler::new(d.space());
+    let coords: Vec<[f64; 3]> = d.space().node_coordinates().to_vec();
     for x in points::<3>(300, 0.0, 1.0, 4) {
         let back = s.evaluate(&coords, &s.locate(&x).expect("inside")).unwrap();
         assert!((0..3).all(|c| (back[c] - x[c]).abs() < 1e-12), "{x:?} -> {back:?}");
@@ -104,7 +104,7 @@ fn interpolation_converges_at_order_n_plus_one_on_three_resolutions() {
             }
             let d = bounded(&mesh, degree);
             let u = d.project(|x| [f(x)]);
-            let s = Sampler::new(&d);
+            let s = Sampler::new(d.space());
             let e = probe.iter().map(|x| (s.sample(&u, x).unwrap().unwrap()[0] - f(x)).abs()).fold(0.0, f64::max);
             errors.push(e);
             h.push(1.0 / (3 << level) as f64);
@@ -118,7 +118,7 @@ fn interpolation_converges_at_order_n_plus_one_on_three_resolutions() {
 fn points_outside_the_mesh_are_none() {
     let mesh = CartesianMesh::<2>::cube(0.0, 1.0, 4, false).build().unwrap();
     let d = bounded(&mesh, 3);
-    let s = Sampler::new(&d);
+    let s = Sampler::new(d.space());
     let u = d.project(|x| [x[0]]);
     for x in [[-0.01, 0.5], [0.5, 1.01], [2.0, 2.0], [f64::NAN, 0.5], [0.5, f64::INFINITY]] {
         assert!(s.sample(&u, &x).unwrap().is_none(), "{x:?}");

@@ -24,7 +24,7 @@ fn field() -> EulerDgField<2, 4, ConstantViscosity> {
     let u = dg.project(|x| {
         law.conservative(&Primitive { density: 1.177, velocity: [SHEAR * x[1], 0.0], pressure: 101_325.0 })
     });
-    EulerDgField::new(&dg, &u, ConstantViscosity(MU)).unwrap()
+    EulerDgField::new(dg.space(), *dg.law(), &u, ConstantViscosity(MU)).unwrap()
 }
 
 #[test]
@@ -75,9 +75,10 @@ fn outside_points_and_inadmissible_states_are_reported() {
     let gas = IdealGas::new(1.4, 287.05).unwrap();
     let law = Euler::<2>::new(gas);
     let mesh = CartesianMesh::<2>::cube(0.0, 1.0, 2, true).build().unwrap();
-    let dg = Dg::new(&mesh, law, Hllc::default(), WeakForm, BoundaryConditions::new(), DgParams::default()).unwrap();
+    let dg =
+        Dg::new(&mesh, law, Hllc::default(), WeakForm, BoundaryConditions::<2, 4>::new(), DgParams::default()).unwrap();
     let bad = vec![[1.0, 100.0, 0.0, 1.0]; dg.n_nodes()];
-    let g = EulerDgField::new(&dg, &bad, ConstantViscosity(MU)).unwrap();
+    let g = EulerDgField::new(dg.space(), *dg.law(), &bad, ConstantViscosity(MU)).unwrap();
     let err = g.checked_state(&[0.5, 0.5]).unwrap_err();
     assert!(err.reason.contains("pressure"), "{err:?}");
     assert!(g.state(&[0.5, 0.5], 0.0).is_none());

@@ -100,7 +100,7 @@ where
     let (dg, u, p, g) = write_and_read::<D, NV>(mesh, degree, name);
     // Points: every node, z padded with zeros; arrays: every conserved variable and the extra field, exactly.
     assert_eq!(g.points.len(), 3 * dg.n_nodes());
-    for (i, x) in dg.node_coordinates().iter().enumerate() {
+    for (i, x) in dg.space().node_coordinates().iter().enumerate() {
         for c in 0..3 {
             assert_eq!(g.points[3 * i + c], if c < D { x[c] } else { 0.0 });
         }
@@ -113,9 +113,9 @@ where
         assert!(g.point[k].1.iter().zip(&u).all(|(a, s)| *a == s[k]), "{}", names[k]);
     }
     assert_eq!(g.point[NV].1, p);
-    let cells = if degree == 0 { dg.n_elements() } else { dg.n_elements() * degree.pow(D as u32) };
+    let cells = if degree == 0 { dg.space().n_elements() } else { dg.space().n_elements() * degree.pow(D as u32) };
     assert_eq!((g.types.len(), g.offsets.len(), g.element.len()), (cells, cells, cells));
-    assert_eq!(g.element[cells - 1] as usize, dg.n_elements() - 1);
+    assert_eq!(g.element[cells - 1] as usize, dg.space().n_elements() - 1);
     assert_eq!(*g.offsets.last().unwrap() as usize, g.conn.len());
     g
 }
@@ -202,7 +202,7 @@ fn degree_zero_writes_one_cell_per_element() {
                 assert_eq!(g.point[NV].1[c as usize], p[e]);
             }
             for d in 0..D {
-                assert!((centre[d] - dg.node_coordinates()[e][d]).abs() < 1e-12);
+                assert!((centre[d] - dg.space().node_coordinates()[e][d]).abs() < 1e-12);
             }
         }
         if D == 2 {

@@ -8,11 +8,9 @@
 //! by the domain volume), $\|e\|_{L^\infty}$ = the largest $|e|$ over the
 //! quadrature points and the solution nodes.
 
-use super::{Dg, DgError, VolumeIntegral};
+use super::{DgError, DgSpace};
 use crate::basis::{DenseMatrix, TensorIndex};
-use crate::equations::ConservationLaw;
 use crate::quadrature::gauss_legendre;
-use crate::riemann::NumericalFlux;
 use serde::{Deserialize, Serialize};
 
 /// Error norms per variable.
@@ -26,15 +24,10 @@ pub struct ErrorNorms {
     pub linf: Vec<f64>,
 }
 
-impl<const D: usize, const NV: usize, L, F, V> Dg<D, NV, L, F, V>
-where
-    L: ConservationLaw<D, NV>,
-    F: NumericalFlux<D, NV, L>,
-    V: VolumeIntegral<D, NV, L>,
-{
+impl<const D: usize> DgSpace<D> {
     /// The error of `u` against `exact(x, t)`; an error if `u` is not of this
-    /// discretisation.
-    pub fn errors(
+    /// space.
+    pub fn errors<const NV: usize>(
         &self,
         u: &[[f64; NV]],
         t: f64,
@@ -120,8 +113,8 @@ where
 
     /// The discrete integral $\sum_e \sum_i w_i J_i \mathbf u_i$ of every
     /// variable: the totals that the scheme conserves exactly with periodic
-    /// or flux-balanced boundaries. An error if `u` is not of this discretisation.
-    pub fn integral(&self, u: &[[f64; NV]]) -> Result<[f64; NV], DgError> {
+    /// or flux-balanced boundaries. An error if `u` is not of this space.
+    pub fn integral<const NV: usize>(&self, u: &[[f64; NV]]) -> Result<[f64; NV], DgError> {
         self.check_len("u", u.len())?;
         let nn = self.tensor.len();
         let wt: Vec<f64> =

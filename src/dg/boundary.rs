@@ -5,9 +5,20 @@
 //! combines with the interior state, or the boundary flux itself (for walls
 //! and characteristic conditions that prescribe it). Periodicity is not a
 //! boundary condition: it is part of the mesh connectivity.
+//!
+//! Second-order (viscous) operators ask a condition a second question
+//! ([`BoundaryCondition::viscous`]): which boundary state the gradient pass
+//! uses, $\mathbf u_b$ in the lifted gradient
+//! $\nabla\mathbf u \leftarrow \nabla\mathbf u + (\mathbf u_b - \mathbf u^-)\,\hat{\mathbf n}\cdots$,
+//! and which components of the normal viscous flux are prescribed rather
+//! than computed from $\mathbf u_b$ and the interior gradient (an adiabatic
+//! wall prescribes a zero normal energy flux; an isothermal no-slip wall
+//! prescribes the wall state and computes every flux). The default, which
+//! every condition that prescribes a state satisfies, uses the exterior state
+//! of [`BoundaryCondition::value`] (the interior state where the condition
+//! prescribes a flux) and prescribes no flux component.
 
 use super::DgError;
-use crate::mesh::UnstructuredMesh;
 
 /// What a boundary condition prescribes at one face node.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -18,11 +29,34 @@ pub enum BoundaryValue<const NV: usize> {
     Flux([f64; NV]),
 }
 
+/// What a boundary condition prescribes for a second-order (viscous)
+/// operator at one face node (see the module documentation).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ViscousBoundaryValue<const NV: usize> {
+    /// The boundary state $\mathbf u_b$ of the gradient pass.
+    pub gradient_state: [f64; NV],
+    /// Per variable: the prescribed outward normal viscous flux (per unit
+    /// area, along the unit normal), or `None` to compute it from
+    /// `gradient_state` and the interior gradient.
+    pub normal_flux: [Option<f64>; NV],
+}
+
 /// A boundary condition.
 pub trait BoundaryCondition<const D: usize, const NV: usize>: Send + Sync {
     /// The prescription at a face node with interior state `inner`,
     /// coordinates `x` (m), outward unit normal `normal` and time `t` (s).
     fn value(&self, inner: &[f64; NV], x: &[f64; D], normal: &[f64; D], t: f64) -> BoundaryValue<NV>;
+
+    /// The prescription for a viscous operator at the same node. Default:
+    /// the exterior state of [`value`](Self::value) (the interior state
+    /// where it prescribes a flux) and no prescribed flux component.
+    fn viscous(&self, inner: &[f64; NV], x: &[f64; D], normal: &[f64; D], t: f64) -> ViscousBoundaryValue<NV> {
+        let gradient_state = match self.value(inner, x, normal, t) {
+            BoundaryValue::Exterior(ue) => ue,
+            BoundaryValue::Flux(_) => *inner,
+        };
+        ViscousBoundaryValue { gradient_state, normal_flux: [None; NV] }
+    }
 }
 
 /// A time-dependent Dirichlet condition: the exterior state is $g(\mathbf x, t)$
@@ -79,8 +113,7 @@ impl<const D: usize, const NV: usize> BoundaryConditions<D, NV> {
 
     /// Orders the conditions by the mesh's tag indices, checking that every
     /// tag has one and every condition names a tag.
-    pub(crate) fn resolve(self, mesh: &UnstructuredMesh<D>) -> Result<Vec<Box<dyn BoundaryCondition<D, NV>>>, DgError> {
-        let tags = mesh.boundary_tags();
+    pub(crate) fn resolve(self, tags: &[String]) -> Result<Vec<Box<dyn BoundaryCondition<D, NV>>>, DgError> {
         for (t, _) in &self.entries {
             if !tags.contains(t) {
                 return Err(DgError::UnknownBoundaryTag { tag: t.clone(), available: tags.to_vec() });

@@ -26,22 +26,52 @@
 //! T. Fisher, M. Carpenter, *High-order entropy stable finite difference
 //! schemes for nonlinear conservation laws*, J. Comput. Phys. 252 (2013) 518.
 
+//!
+//! The code follows the split of Trixi.jl: a [`DgSpace`] (mesh, reference
+//! operators, geometry, connectivity; no equation), [`SpatialOperator`]s on
+//! it ([`HyperbolicOperator`]: law, fluxes, volume integral, boundary
+//! conditions, source), and a [`Semidiscretization`] that sums operators,
+//! applies stage limiters and is an [`crate::ode::OdeSystem`]. [`Dg`] is the
+//! hyperbolic semidiscretization. Error norms, point sampling, VTK output and
+//! fingerprints take the space and a solution.
+
 mod analysis;
 mod boundary;
+mod hyperbolic;
+pub mod kernel;
+mod operator;
 mod operators;
 #[cfg(feature = "vtk")]
 mod output;
-mod rhs;
 mod sampler;
-mod solver;
+mod semidiscretization;
+mod space;
 mod volume;
 
 pub use analysis::ErrorNorms;
-pub use boundary::{BoundaryCondition, BoundaryConditions, BoundaryValue, Dirichlet, Extrapolation, Source};
+pub use boundary::{
+    BoundaryCondition, BoundaryConditions, BoundaryValue, Dirichlet, Extrapolation, Source, ViscousBoundaryValue,
+};
+pub use hyperbolic::HyperbolicOperator;
+pub use operator::{Accumulate, SpatialOperator, StageLimiter};
 pub use operators::DgOperators;
 pub use sampler::{Location, Sampler};
-pub use solver::{Dg, DgParams, Parallelism};
-pub use volume::{Dynamic, Fixed, FluxDifferencing, LineLength, VolumeIntegral, WeakForm};
+pub use semidiscretization::{Dg, Semidiscretization};
+pub use space::{DgParams, DgSpace};
+pub use volume::{ElementContext, FluxDifferencing, VolumeIntegral, WeakForm};
+
+use serde::{Deserialize, Serialize};
+
+/// How the operators on a space are evaluated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[non_exhaustive]
+pub enum Parallelism {
+    /// One thread.
+    Serial,
+    /// Elements and faces in parallel on the current rayon pool.
+    #[default]
+    Rayon,
+}
 
 use thiserror::Error;
 

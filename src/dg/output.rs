@@ -1,31 +1,36 @@
 //! VTK output of a DG solution (feature `vtk`).
 
-use super::{Dg, VolumeIntegral};
-use crate::equations::ConservationLaw;
+use super::DgSpace;
 use crate::io::vtk::{PointField, VtkError, write_vtu};
-use crate::riemann::NumericalFlux;
 use std::path::Path;
 
-impl<const D: usize, const NV: usize, L, F, V> Dg<D, NV, L, F, V>
-where
-    L: ConservationLaw<D, NV>,
-    F: NumericalFlux<D, NV, L>,
-    V: VolumeIntegral<D, NV, L>,
-{
+impl<const D: usize> DgSpace<D> {
     /// Writes the solution `u` to the `.vtu` file `path`: one scalar array per
-    /// conserved variable (named by [`ConservationLaw::variable_names`]) plus
+    /// variable, named by `names` (for a conservation law,
+    /// [`crate::equations::ConservationLaw::variable_names`]), plus
     /// the `extra` fields (derived quantities such as pressure or Mach number),
     /// on every element's linear sub-cells (see [`crate::io::vtk`]). At degree 0
     /// each element is one cell (line, quad or hexahedron on its vertices)
     /// carrying its value at every corner, so ParaView shows the cells.
-    pub fn write_vtu(&self, path: &Path, u: &[[f64; NV]], extra: &[PointField]) -> Result<(), VtkError> {
+    pub fn write_vtu<const NV: usize>(
+        &self,
+        path: &Path,
+        names: &[&str],
+        u: &[[f64; NV]],
+        extra: &[PointField],
+    ) -> Result<(), VtkError> {
         if u.len() != self.n_nodes() {
             return Err(VtkError::Invalid {
                 field: "u",
                 reason: format!("{} states for {} nodes", u.len(), self.n_nodes()),
             });
         }
-        let names = self.law.variable_names();
+        if names.len() != NV {
+            return Err(VtkError::Invalid {
+                field: "names",
+                reason: format!("{} names for {NV} variables", names.len()),
+            });
+        }
         let columns: Vec<Vec<f64>> = (0..NV).map(|k| u.iter().map(|s| s[k]).collect()).collect();
         let mut fields: Vec<PointField> =
             names.iter().zip(&columns).map(|(name, values)| PointField { name, components: 1, values }).collect();

@@ -25,10 +25,8 @@
 //! A point on a face shared by two elements is found in one of them; the DG
 //! solution is discontinuous there, so the value is that element's trace.
 
-use super::{Dg, DgError, MAX_DEGREE, VolumeIntegral};
+use super::{DgError, DgSpace, MAX_DEGREE};
 use crate::basis::{DenseMatrix, LagrangeBasis};
-use crate::equations::ConservationLaw;
-use crate::riemann::NumericalFlux;
 
 /// Where a point lies: the element and its reference coordinates in $[-1, 1]^D$.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -59,12 +57,7 @@ pub struct Sampler<const D: usize> {
 
 impl<const D: usize> Sampler<D> {
     /// A sampler for the nodes of `dg`.
-    pub fn new<const NV: usize, L, F, V>(dg: &Dg<D, NV, L, F, V>) -> Self
-    where
-        L: ConservationLaw<D, NV>,
-        F: NumericalFlux<D, NV, L>,
-        V: VolumeIntegral<D, NV, L>,
-    {
+    pub fn new(dg: &DgSpace<D>) -> Self {
         let ops = dg.operators();
         let n = ops.n();
         let nn = dg.nodes_per_element();

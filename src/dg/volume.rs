@@ -1,51 +1,83 @@
 //! Volume integrals: the weak form and flux differencing, element by element.
 //!
-//! Both take the number of nodes per direction as a [`LineLength`]: the
-//! solver passes [`Fixed`] for degrees 1–5, so every line loop has a
-//! compile-time trip count and unrolls, and [`Dynamic`] otherwise.
+//! Both take the number of nodes per direction as a
+//! [`LineLength`](super::kernel::LineLength): the operator passes
+//! [`Fixed`](super::kernel::Fixed) for degrees 1–5, so every line loop has a
+//! compile-time trip count and unrolls.
+//!
+//! A volume integral may keep values per element that it computes in a
+//! pre-pass over the whole solution before any element kernel runs
+//! ([`VolumeIntegral::prepare`]): a shock indicator and its blending factor,
+//! smoothed across neighbours ([`DgSpace::neighbour`]), read back by the
+//! kernel through [`ElementContext::cache`] and available for output after
+//! the right-hand side ([`super::HyperbolicOperator::volume_cache`]).
 
-use super::{DgOperators, MAX_DEGREE};
+use super::kernel::LineLength;
+use super::{DgError, DgOperators, DgSpace, MAX_DEGREE};
 use crate::equations::ConservationLaw;
 use crate::riemann::VolumeFlux;
 
-/// The number of nodes per direction, $N + 1$.
-pub trait LineLength: Copy + Send + Sync {
-    /// The value.
-    fn get(self) -> usize;
+/// What an element kernel knows besides its states and metric terms.
+#[derive(Clone, Copy, Debug)]
+pub struct ElementContext<'a> {
+    element: usize,
+    cache: &'a [f64],
 }
 
-/// $N + 1$ known at compile time.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Fixed<const N: usize>;
-
-impl<const N: usize> LineLength for Fixed<N> {
-    #[inline(always)]
-    fn get(self) -> usize {
-        N
+impl<'a> ElementContext<'a> {
+    pub(crate) fn new(element: usize, cache: &'a [f64]) -> Self {
+        Self { element, cache }
     }
-}
 
-/// $N + 1$ known at run time.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Dynamic(pub usize);
-
-impl LineLength for Dynamic {
+    /// The element index.
     #[inline(always)]
-    fn get(self) -> usize {
-        self.0
+    pub fn element(&self) -> usize {
+        self.element
+    }
+
+    /// This element's values of the pre-pass ([`VolumeIntegral::cache_len`]
+    /// of them; empty without a pre-pass).
+    #[inline(always)]
+    pub fn cache(&self) -> &'a [f64] {
+        self.cache
     }
 }
 
 /// How the volume term of an element is computed.
 pub trait VolumeIntegral<const D: usize, const NV: usize, L: ConservationLaw<D, NV>>: Clone + Send + Sync {
+    /// Values kept per element by the pre-pass (default 0: no pre-pass).
+    fn cache_len(&self) -> usize {
+        0
+    }
+
+    /// The pre-pass, once per right-hand side before the element kernels:
+    /// fills `cache[e * cache_len()..(e + 1) * cache_len()]` for every
+    /// element `e` from the solution `u` at time `t` (it may read neighbours
+    /// and its own values, e.g. to smooth an indicator). Called only when
+    /// [`cache_len`](Self::cache_len) is positive; the default does nothing.
+    /// An error stops the right-hand side.
+    fn prepare(
+        &self,
+        _law: &L,
+        _space: &DgSpace<D>,
+        _u: &[[f64; NV]],
+        _t: f64,
+        _cache: &mut [f64],
+    ) -> Result<(), DgError> {
+        Ok(())
+    }
+
     /// Adds the volume term $\sum_d V^d_i$ of one element to `out[i]`, for
     /// its states `u` and metric terms `metric[i][d]` $= J\mathbf a^d$ at node `i`
-    /// (tensor ordering, `n.get()` nodes per direction).
+    /// (tensor ordering, `n.get()` nodes per direction); `ctx` gives the
+    /// element index and its pre-pass values.
+    #[allow(clippy::too_many_arguments)]
     fn element<N: LineLength>(
         &self,
         law: &L,
         op: &DgOperators,
         n: N,
+        ctx: ElementContext<'_>,
         u: &[[f64; NV]],
         metric: &[[[f64; D]; D]],
         out: &mut [[f64; NV]],
@@ -69,6 +101,7 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> VolumeIntegral<
         law: &L,
         op: &DgOperators,
         n: N,
+        _ctx: ElementContext<'_>,
         u: &[[f64; NV]],
         metric: &[[[f64; D]; D]],
         out: &mut [[f64; NV]],
@@ -118,6 +151,7 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, V: VolumeFlux<D
         law: &L,
         op: &DgOperators,
         n: N,
+        _ctx: ElementContext<'_>,
         u: &[[f64; NV]],
         metric: &[[[f64; D]; D]],
         out: &mut [[f64; NV]],

@@ -16,11 +16,15 @@
 //! * [`ExponentialRk2`]: exponential integration of stiff linear relaxation.
 //! * [`stability`]: stability polynomials and real-axis stability intervals.
 //!
-//! Every integrator takes a *stage hook*, called on each stage state and on the
-//! result of each step (positivity limiters plug in there), and returns
-//! [`IntegrationStats`].
+//! The Runge–Kutta integrators take a *stage hook*, called on each stage
+//! state and on the result of each step, and then call the system's own
+//! fallible limiter ([`OdeSystem::limit`]; a DG semidiscretization's stage
+//! limiters plug in there); they return [`IntegrationStats`]. The one-step
+//! integrators share one driver shape, [`TimeIntegrator::advance`] with a
+//! fixed or a Courant-number step ([`TimeStep`]).
 
 mod adams;
+mod driver;
 pub mod events;
 mod exponential;
 mod runge_kutta;
@@ -31,6 +35,7 @@ pub use adams::{
     Rational, StepControl, StiffnessPolicy, adams_bashforth, adams_bashforth_error_constant, adams_moulton,
     adams_moulton_error_constant,
 };
+pub use driver::{TimeIntegrator, TimeStep};
 pub use events::{EventAction, EventFunction, EventHit};
 pub use exponential::{ExponentialRk2, RelaxationSystem, phi12};
 pub use runge_kutta::{AdaptiveParams, ButcherTableau, ExplicitRungeKutta, LowStorageRk, PiController};
@@ -52,6 +57,29 @@ pub trait OdeSystem {
     /// (zero, negative, NaN) is an error of the integration.
     fn max_step(&self, _t: f64, _y: &[f64]) -> f64 {
         f64::INFINITY
+    }
+
+    /// Limits a state in place (a positivity limiter): the Runge–Kutta
+    /// integrators call it on every stage state and step result, after the
+    /// stage hook. An error stops the integration. Default: nothing.
+    fn limit(&mut self, _t: f64, _y: &mut [f64]) -> Result<(), Self::Error> {
+        Ok(())
+    }
+
+    /// Whether [`limit`](Self::limit) may change a state (default `false`);
+    /// an adaptive first-same-as-last method then evaluates its first stage
+    /// afresh instead of reusing the last.
+    fn limits(&self) -> bool {
+        false
+    }
+
+    /// The largest stable explicit step from `(t, y)` at unit Courant
+    /// number (default: no limit). The Courant-number drivers
+    /// ([`TimeStep::Courant`]) scale it; a discretisation of a PDE returns
+    /// its CFL estimate (for DG, [`crate::dg::Semidiscretization::max_dt`] at
+    /// cfl = 1).
+    fn stable_step(&self, _t: f64, _y: &[f64]) -> Result<f64, Self::Error> {
+        Ok(f64::INFINITY)
     }
 }
 
@@ -79,6 +107,14 @@ pub enum OdeError {
     #[error("right-hand side failed{}: {source}", time_unless_named(*time, source.as_ref()))]
     Rhs {
         /// Time of the failing evaluation (s).
+        time: f64,
+        /// The system's error.
+        source: Box<dyn std::error::Error + Send + Sync>,
+    },
+    /// The system's stage limiter ([`OdeSystem::limit`]) failed.
+    #[error("stage limiter failed{}: {source}", time_unless_named(*time, source.as_ref()))]
+    Limiter {
+        /// Time of the limited state (s).
         time: f64,
         /// The system's error.
         source: Box<dyn std::error::Error + Send + Sync>,
@@ -161,6 +197,10 @@ fn time_unless_named(time: f64, source: &(dyn std::error::Error + Send + Sync)) 
 impl OdeError {
     pub(crate) fn rhs<E: std::error::Error + Send + Sync + 'static>(time: f64, e: E) -> Self {
         OdeError::Rhs { time, source: Box::new(e) }
+    }
+
+    pub(crate) fn limiter<E: std::error::Error + Send + Sync + 'static>(time: f64, e: E) -> Self {
+        OdeError::Limiter { time, source: Box::new(e) }
     }
 }
 

@@ -169,12 +169,13 @@ impl ExplicitRungeKutta {
                 if let Some(f) = hook.as_mut() {
                     f(t + hh, &mut y_new);
                 }
+                sys.limit(t + hh, &mut y_new).map_err(|e| OdeError::limiter(t + hh, e))?;
                 crate::ode::check_bounded(t + hh, &y_new, bound)?;
                 y.copy_from_slice(&y_new);
                 t = if last { t1 } else { t + hh };
                 self.stats.steps += 1;
                 // Next first stage: FSAL reuses the last stage, else evaluate.
-                if self.tableau.fsal && hook.is_none() {
+                if self.tableau.fsal && hook.is_none() && !sys.limits() {
                     self.k.swap(0, s - 1);
                 } else if t < t1 {
                     sys.rhs(t, y, &mut self.k[0]).map_err(|e| OdeError::rhs(t, e))?;

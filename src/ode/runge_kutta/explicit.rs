@@ -73,10 +73,11 @@ impl ExplicitRungeKutta {
                     }
                 }
             }
-            if i > 0
-                && let Some(f) = hook.as_mut()
-            {
-                f(ti, &mut self.stage);
+            if i > 0 {
+                if let Some(f) = hook.as_mut() {
+                    f(ti, &mut self.stage);
+                }
+                sys.limit(ti, &mut self.stage).map_err(|e| OdeError::limiter(ti, e))?;
             }
             let (stage, k) = (&self.stage, &mut self.k[i]);
             sys.rhs(ti, stage, k).map_err(|e| OdeError::rhs(ti, e))?;
@@ -97,6 +98,16 @@ impl ExplicitRungeKutta {
         }
     }
 
+    /// The state size the integrator was built for.
+    pub(crate) fn size(&self) -> usize {
+        self.stage.len()
+    }
+
+    /// The growth factor of the divergence check.
+    pub(crate) fn growth_limit(&self) -> Option<f64> {
+        self.growth_limit
+    }
+
     /// One step of size `h` > 0 from `(t, y)`, in place; an error for a state
     /// of another size, a non-positive step or a non-finite result.
     pub fn step<S: OdeSystem>(
@@ -110,7 +121,7 @@ impl ExplicitRungeKutta {
         self.step_bounded(sys, t, y, h, hook, (0.0, f64::INFINITY))
     }
 
-    fn step_bounded<S: OdeSystem>(
+    pub(crate) fn step_bounded<S: OdeSystem>(
         &mut self,
         sys: &mut S,
         t: f64,
@@ -128,6 +139,7 @@ impl ExplicitRungeKutta {
         if let Some(f) = hook.as_mut() {
             f(t + h, y);
         }
+        sys.limit(t + h, y).map_err(|e| OdeError::limiter(t + h, e))?;
         self.stats.steps += 1;
         check_bounded(t + h, y, bound)
     }

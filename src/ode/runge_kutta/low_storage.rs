@@ -115,6 +115,16 @@ impl LowStorageRk {
         Ok(())
     }
 
+    /// The state size the integrator was built for.
+    pub(crate) fn size(&self) -> usize {
+        self.f.len()
+    }
+
+    /// The growth factor of the divergence check.
+    pub(crate) fn growth_limit(&self) -> Option<f64> {
+        self.growth_limit
+    }
+
     /// One step of size `h` > 0 from `(t, y)`, in place; an error for a state
     /// of another size, a non-positive step or a non-finite result.
     pub fn step<S: OdeSystem>(
@@ -128,7 +138,7 @@ impl LowStorageRk {
         self.step_bounded(sys, t, y, h, hook, (0.0, f64::INFINITY))
     }
 
-    fn step_bounded<S: OdeSystem>(
+    pub(crate) fn step_bounded<S: OdeSystem>(
         &mut self,
         sys: &mut S,
         t: f64,
@@ -148,10 +158,11 @@ impl LowStorageRk {
                 *acc = ai * *acc + h * fv;
                 *yv += bi * *acc;
             }
+            let tn = if i + 1 < self.c.len() { t + self.c[i + 1] * h } else { t + h };
             if let Some(f) = hook.as_mut() {
-                let tn = if i + 1 < self.c.len() { t + self.c[i + 1] * h } else { t + h };
                 f(tn, y);
             }
+            sys.limit(tn, y).map_err(|e| OdeError::limiter(tn, e))?;
         }
         self.stats.steps += 1;
         check_bounded(t + h, y, bound)

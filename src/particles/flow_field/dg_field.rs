@@ -10,10 +10,9 @@
 //! [`EulerDgField::checked_state`] reports the reason.
 
 use super::{FlowField, GasState};
-use crate::dg::{Dg, DgError, Sampler, VolumeIntegral};
+use crate::dg::{DgError, DgSpace, Sampler};
 use crate::equations::{ConservationLaw, Euler, StateError};
 use crate::gas::ViscosityLaw;
-use crate::riemann::NumericalFlux;
 
 /// A frozen (steady) Euler DG solution with a viscosity law.
 #[derive(Clone, Debug)]
@@ -28,18 +27,13 @@ impl<const D: usize, const NV: usize, V: ViscosityLaw> EulerDgField<D, NV, V>
 where
     Euler<D>: ConservationLaw<D, NV>,
 {
-    /// The solution `u` of `dg` (copied), with `viscosity` for $\mu(T)$; an
-    /// error if `u` is not a solution of `dg` (length).
-    pub fn new<F, VI>(dg: &Dg<D, NV, Euler<D>, F, VI>, u: &[[f64; NV]], viscosity: V) -> Result<Self, DgError>
-    where
-        F: NumericalFlux<D, NV, Euler<D>>,
-        VI: VolumeIntegral<D, NV, Euler<D>>,
-    {
-        if u.len() != dg.n_nodes() {
-            return Err(DgError::SizeMismatch { what: "u", expected: dg.n_nodes(), got: u.len() });
-        }
+    /// The solution `u` (copied) on `space` of the Euler equations `law`,
+    /// with `viscosity` for $\mu(T)$; an error if `u` is not of `space`
+    /// (length) or the viscosity law is invalid.
+    pub fn new(space: &DgSpace<D>, law: Euler<D>, u: &[[f64; NV]], viscosity: V) -> Result<Self, DgError> {
+        space.check_len("u", u.len())?;
         viscosity.validate().map_err(|e| DgError::InvalidParameter { field: "viscosity", reason: e.to_string() })?;
-        Ok(Self { sampler: Sampler::new(dg), u: u.to_vec(), law: *dg.law(), viscosity })
+        Ok(Self { sampler: Sampler::new(space), u: u.to_vec(), law, viscosity })
     }
 
     /// The state at `x`: `Ok(None)` outside the mesh, an error naming the

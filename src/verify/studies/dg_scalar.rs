@@ -301,7 +301,7 @@ where
     let dt = reduced_dt(dg.max_dt(&u0, 0.0, CFL)?, degree, h, h0);
     let y = integrate_ck45(&mut dg, &u0, FINAL_TIME, dt)?;
     let (u, _) = y.as_chunks::<1>();
-    let e = dg.errors(u, FINAL_TIME, |x, t| sol.at(x, t))?;
+    let e = dg.space().errors(u, FINAL_TIME, |x, t| sol.at(x, t))?;
     Ok((dg.n_nodes(), [e.l1[0], e.l2[0], e.linf[0]]))
 }
 

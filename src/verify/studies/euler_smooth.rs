@@ -333,7 +333,7 @@ where
     let dt = reduced_dt(dg.max_dt(&u0, 0.0, 0.5)?, degree, h, h0);
     let y = integrate_ck45(&mut dg, &u0, t_end, dt)?;
     let (u, _) = y.as_chunks::<NV>();
-    let e = dg.errors(u, t_end, |x, t| sol.at(x, t))?;
+    let e = dg.space().errors(u, t_end, |x, t| sol.at(x, t))?;
     Ok((dg.n_nodes(), std::array::from_fn(|k| e.l2[k]), e.linf[0]))
 }
 
@@ -454,7 +454,7 @@ pub fn vortex_work_point(degree: usize, cells: usize, rk: EulerRk, flux: VortexF
             .ok()?;
             let wall_time = start.elapsed().as_secs_f64();
             let (u, _) = y.as_chunks::<4>();
-            let error = dg.errors(u, t_end, |x, t| sol.at(x, t)).ok()?.l2[0];
+            let error = dg.space().errors(u, t_end, |x, t| sol.at(x, t)).ok()?.l2[0];
             error.is_finite().then_some(EulerWorkPoint {
                 degree,
                 cells,

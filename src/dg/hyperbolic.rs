@@ -1,0 +1,383 @@
+//! The hyperbolic operator $-\nabla\cdot\mathbf F(\mathbf u) + \mathbf s$ on a
+//! DG space: face fluxes, then one pass over the elements (volume term,
+//! surface lifting, $1/J$, source). No allocation in the right-hand side.
+//!
+//! The right-hand side at node $i$ of an element is (see [`super`])
+//! $$\frac{d\mathbf u_i}{dt} = -\frac{1}{J_i}\Big[\sum_{d} V^d_i +
+//! \sum_{\text{faces}} \frac{\mathbf G^{\text{out}}_i}{w_0}\Big] + \mathbf s_i.$$
+//! Every face flux is evaluated once (interior faces, then boundary faces,
+//! each in parallel) into a face-node buffer, and each element gathers its
+//! faces' values through the space's tables. A volume integral with a
+//! pre-pass ([`VolumeIntegral::prepare`]) runs it before both passes.
+
+use super::kernel::{KernelJob, LineLength, dispatch};
+use super::space::check_cfl;
+use super::{
+    Accumulate, BoundaryCondition, BoundaryConditions, BoundaryValue, DgError, DgSpace, ElementContext, Parallelism,
+    Source, SpatialOperator, VolumeIntegral,
+};
+use crate::equations::ConservationLaw;
+use crate::riemann::NumericalFlux;
+use rayon::prelude::*;
+
+/// The hyperbolic operator of a conservation law `L` with surface flux `F`
+/// and volume integral `V`, boundary conditions by tag and an optional source.
+pub struct HyperbolicOperator<const D: usize, const NV: usize, L, F, V> {
+    law: L,
+    surface_flux: F,
+    volume: V,
+    bcs: Vec<Box<dyn BoundaryCondition<D, NV>>>,
+    source: Option<Box<dyn Source<D, NV>>>,
+    /// Face-node fluxes of one right-hand side (interior faces, then boundary faces).
+    face_flux: Vec<[f64; NV]>,
+    /// The volume integral's per-element pre-pass values.
+    volume_cache: Vec<f64>,
+    /// The result of an added (not first) evaluation, before it is added.
+    scratch: Vec<[f64; NV]>,
+    n_nodes: usize,
+}
+
+impl<const D: usize, const NV: usize, L, F, V> HyperbolicOperator<D, NV, L, F, V>
+where
+    L: ConservationLaw<D, NV>,
+    F: NumericalFlux<D, NV, L>,
+    V: VolumeIntegral<D, NV, L>,
+{
+    /// The operator on `space`. Every boundary tag of the space's mesh needs
+    /// a condition in `bcs`, and every condition must name one of its tags.
+    pub fn new(
+        space: &DgSpace<D>,
+        law: L,
+        surface_flux: F,
+        volume: V,
+        bcs: BoundaryConditions<D, NV>,
+    ) -> Result<Self, DgError> {
+        let bcs = bcs.resolve(space.boundary_tags())?;
+        let fl = space.nodes_per_face();
+        let face_flux = vec![[0.0; NV]; (space.n_interior_faces() + space.n_boundary_faces()) * fl];
+        let volume_cache = vec![0.0; space.n_elements() * volume.cache_len()];
+        Ok(Self {
+            law,
+            surface_flux,
+            volume,
+            bcs,
+            source: None,
+            face_flux,
+            volume_cache,
+            scratch: Vec::new(),
+            n_nodes: space.n_nodes(),
+        })
+    }
+
+    /// Adds a source term $\mathbf s(\mathbf u, \mathbf x, t)$.
+    pub fn with_source(mut self, source: impl Source<D, NV> + 'static) -> Self {
+        self.source = Some(Box::new(source));
+        self
+    }
+
+    /// The conservation law.
+    pub fn law(&self) -> &L {
+        &self.law
+    }
+
+    /// The volume integral.
+    pub fn volume_integral(&self) -> &V {
+        &self.volume
+    }
+
+    /// The volume integral's pre-pass values of the last right-hand side,
+    /// [`VolumeIntegral::cache_len`] per element (for output, e.g. a shock
+    /// indicator as a cell field); empty without a pre-pass.
+    pub fn volume_cache(&self) -> &[f64] {
+        &self.volume_cache
+    }
+
+    fn check_space(&self, space: &DgSpace<D>) -> Result<(), DgError> {
+        if space.n_nodes() == self.n_nodes {
+            Ok(())
+        } else {
+            Err(DgError::SizeMismatch { what: "space", expected: self.n_nodes, got: space.n_nodes() })
+        }
+    }
+
+    /// $d\mathbf u/dt$ of this operator alone into `du` (overwritten).
+    fn evaluate_into(
+        &mut self,
+        space: &DgSpace<D>,
+        u: &[[f64; NV]],
+        t: f64,
+        du: &mut [[f64; NV]],
+    ) -> Result<(), DgError> {
+        if self.volume.cache_len() > 0 {
+            let mut cache = std::mem::take(&mut self.volume_cache);
+            let r = self.volume.prepare(&self.law, space, u, t, &mut cache);
+            self.volume_cache = cache;
+            if r.is_err() {
+                // An inadmissible state is the more useful message, if there is one.
+                first_inadmissible(&self.law, space, u, t)?;
+                return r;
+            }
+        }
+        let mut face_flux = std::mem::take(&mut self.face_flux);
+        let mut result = self.evaluate(space, u, t, &mut face_flux, du);
+        if result.is_err() {
+            // Rare path: name the culprit deterministically, not the first thread's find.
+            result = self.first_failure(space, u, t, &face_flux, du);
+        }
+        self.face_flux = face_flux;
+        result
+    }
+
+    /// The first inadmissible node in element order, else the first element
+    /// (in order) whose right-hand side is not finite.
+    fn first_failure(
+        &self,
+        space: &DgSpace<D>,
+        u: &[[f64; NV]],
+        t: f64,
+        face_flux: &[[f64; NV]],
+        du: &mut [[f64; NV]],
+    ) -> Result<(), DgError> {
+        first_inadmissible(&self.law, space, u, t)?;
+        let n = super::kernel::Dynamic(space.ops.n());
+        let nn = space.tensor.len();
+        du.chunks_mut(nn).enumerate().try_for_each(|(e, out)| self.element(space, n, u, face_flux, t, e, out))
+    }
+
+    /// Face fluxes into `face_flux`, then every element into `du`, with the
+    /// element kernel compiled for the degree (1–5) so its line loops unroll.
+    fn evaluate(
+        &self,
+        space: &DgSpace<D>,
+        u: &[[f64; NV]],
+        t: f64,
+        face_flux: &mut [[f64; NV]],
+        du: &mut [[f64; NV]],
+    ) -> Result<(), DgError> {
+        let fl = space.tensor.face_len();
+        let face_job = |(i, out): (usize, &mut [[f64; NV]])| self.face_fluxes(space, u, t, i, out);
+        match space.parallelism {
+            Parallelism::Serial => face_flux.chunks_mut(fl).enumerate().for_each(face_job),
+            Parallelism::Rayon => face_flux.par_chunks_mut(fl).enumerate().for_each(face_job),
+        }
+        dispatch(space.ops.n(), Elements { op: self, space, u, face_flux, t, du })
+    }
+
+    /// Every element into `du`.
+    fn elements<N: LineLength>(
+        &self,
+        space: &DgSpace<D>,
+        n: N,
+        u: &[[f64; NV]],
+        face_flux: &[[f64; NV]],
+        t: f64,
+        du: &mut [[f64; NV]],
+    ) -> Result<(), DgError> {
+        let nn = space.tensor.len();
+        let elem_job = |(e, out): (usize, &mut [[f64; NV]])| self.element(space, n, u, face_flux, t, e, out);
+        match space.parallelism {
+            Parallelism::Serial => du.chunks_mut(nn).enumerate().try_for_each(elem_job),
+            Parallelism::Rayon => du.par_chunks_mut(nn).enumerate().try_for_each(elem_job),
+        }
+    }
+
+    /// Numerical fluxes (scaled by the surface Jacobian) at the nodes of
+    /// interior face `i`, or of boundary face `i - n_interior`.
+    #[inline]
+    fn face_fluxes(&self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64, i: usize, out: &mut [[f64; NV]]) {
+        let fl = out.len();
+        let g = &space.geometry;
+        if i < space.n_interior {
+            let (left, right) = (&space.face_nodes[2 * i * fl..], &space.face_nodes[(2 * i + 1) * fl..]);
+            for k in 0..fl {
+                let (ul, ur) = (&u[left[k] as usize], &u[right[k] as usize]);
+                let q = i * fl + k;
+                let f = self.surface_flux.flux(&self.law, ul, ur, &g.interior_normal[q]);
+                let s = g.interior_scale[q];
+                out[k] = f.map(|v| v * s);
+            }
+        } else {
+            let b = i - space.n_interior;
+            let bc = &self.bcs[space.boundary_tag[b] as usize];
+            for k in 0..fl {
+                let q = b * fl + k;
+                let ui = &u[space.boundary_nodes[q] as usize];
+                let n = &g.boundary_normal[q];
+                let f = match bc.value(ui, &g.boundary_x[q], n, t) {
+                    BoundaryValue::Exterior(ue) => self.surface_flux.flux(&self.law, ui, &ue, n),
+                    BoundaryValue::Flux(f) => f,
+                };
+                let s = g.boundary_scale[q];
+                out[k] = f.map(|v| v * s);
+            }
+        }
+    }
+
+    /// The complete right-hand side of element `e`.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn element<N: LineLength>(
+        &self,
+        space: &DgSpace<D>,
+        n: N,
+        u: &[[f64; NV]],
+        face_flux: &[[f64; NV]],
+        t: f64,
+        e: usize,
+        out: &mut [[f64; NV]],
+    ) -> Result<(), DgError> {
+        let nn = n.get().pow(D as u32);
+        let fl = nn / n.get();
+        let base = e * nn;
+        let ue = &u[base..base + nn];
+        for (i, ui) in ue.iter().enumerate() {
+            if let Err(err) = self.law.check_state(ui) {
+                return Err(space.state_error(t, e, i, ui, err.reason.to_string()));
+            }
+        }
+        out.iter_mut().for_each(|v| *v = [0.0; NV]);
+        let metric = &space.geometry.metric[base..base + nn];
+        let cl = self.volume.cache_len();
+        let ctx = ElementContext::new(e, &self.volume_cache[e * cl..(e + 1) * cl]);
+        self.volume.element(&self.law, &space.ops, n, ctx, ue, metric, out);
+        let lift = space.ops.inv_w_boundary;
+        for f in 0..2 * D {
+            let slot = e * 2 * D + f;
+            let sign = space.gather_sign[slot] * lift;
+            let local = &space.local_face_nodes[f * fl..(f + 1) * fl];
+            for k in 0..fl {
+                let g = &face_flux[space.gather[slot * fl + k] as usize];
+                let o = &mut out[local[k] as usize];
+                for c in 0..NV {
+                    o[c] += sign * g[c];
+                }
+            }
+        }
+        for (i, o) in out.iter_mut().enumerate() {
+            let ij = -space.inv_jacobian[base + i];
+            for v in o.iter_mut() {
+                *v *= ij;
+            }
+        }
+        if let Some(src) = &self.source {
+            for (i, o) in out.iter_mut().enumerate() {
+                let s = src.source(&ue[i], &space.geometry.x[base + i], t);
+                for k in 0..NV {
+                    o[k] += s[k];
+                }
+            }
+        }
+        // One branch-free pass, then a search only on failure.
+        if !out.iter().flatten().fold(true, |ok, v| ok & v.is_finite())
+            && let Some(i) = out.iter().position(|o| o.iter().any(|v| !v.is_finite()))
+        {
+            return Err(space.state_error(t, e, i, &ue[i], "non-finite right-hand side".into()));
+        }
+        Ok(())
+    }
+}
+
+/// The element pass as a job for [`dispatch`].
+struct Elements<'a, const D: usize, const NV: usize, L, F, V> {
+    op: &'a HyperbolicOperator<D, NV, L, F, V>,
+    space: &'a DgSpace<D>,
+    u: &'a [[f64; NV]],
+    face_flux: &'a [[f64; NV]],
+    t: f64,
+    du: &'a mut [[f64; NV]],
+}
+
+impl<const D: usize, const NV: usize, L, F, V> KernelJob for Elements<'_, D, NV, L, F, V>
+where
+    L: ConservationLaw<D, NV>,
+    F: NumericalFlux<D, NV, L>,
+    V: VolumeIntegral<D, NV, L>,
+{
+    type Output = Result<(), DgError>;
+    #[inline]
+    fn run<N: LineLength>(self, n: N) -> Self::Output {
+        self.op.elements(self.space, n, self.u, self.face_flux, self.t, self.du)
+    }
+}
+
+/// The first node (in element order) whose state `law` rejects.
+fn first_inadmissible<const D: usize, const NV: usize, L: ConservationLaw<D, NV>>(
+    law: &L,
+    space: &DgSpace<D>,
+    u: &[[f64; NV]],
+    t: f64,
+) -> Result<(), DgError> {
+    let nn = space.tensor.len();
+    for (g, ug) in u.iter().enumerate() {
+        if let Err(err) = law.check_state(ug) {
+            return Err(space.state_error(t, g / nn, g % nn, ug, err.reason.to_string()));
+        }
+    }
+    Ok(())
+}
+
+impl<const D: usize, const NV: usize, L, F, V> SpatialOperator<D, NV> for HyperbolicOperator<D, NV, L, F, V>
+where
+    L: ConservationLaw<D, NV>,
+    F: NumericalFlux<D, NV, L>,
+    V: VolumeIntegral<D, NV, L>,
+{
+    /// Returns [`DgError::InvalidState`] naming time, element, node and state
+    /// if a state is inadmissible for the equation or the result is not
+    /// finite. The error is deterministic, the same in serial and parallel
+    /// mode: the first inadmissible node in element order, else the first
+    /// element whose right-hand side is not finite.
+    fn apply(
+        &mut self,
+        space: &DgSpace<D>,
+        u: &[[f64; NV]],
+        t: f64,
+        du: &mut [[f64; NV]],
+        mode: Accumulate,
+    ) -> Result<(), DgError> {
+        self.check_space(space)?;
+        match mode {
+            Accumulate::Overwrite => self.evaluate_into(space, u, t, du),
+            Accumulate::Add => {
+                let mut scratch = std::mem::take(&mut self.scratch);
+                scratch.resize(du.len(), [0.0; NV]);
+                let r = self.evaluate_into(space, u, t, &mut scratch);
+                for (d, s) in du.iter_mut().zip(&scratch) {
+                    for k in 0..NV {
+                        d[k] += s[k];
+                    }
+                }
+                self.scratch = scratch;
+                r
+            }
+        }
+    }
+
+    /// $\Delta t = \text{cfl}\cdot 2 / \big((N+1)\max_i \sum_d \lambda(\mathbf u_i, J\mathbf a^d_i)/J_i\big)$.
+    ///
+    /// Errors: `cfl` not positive and finite, an inadmissible state (the
+    /// first in element order, named with `t`) or a non-finite wave speed.
+    /// Where every wave speed is zero (e.g. advection at zero velocity) no
+    /// step is limited and the result is `f64::INFINITY`.
+    fn max_dt(&self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64, cfl: f64) -> Result<f64, DgError> {
+        check_cfl(cfl)?;
+        space.check_len("u", u.len())?;
+        let nn = space.tensor.len();
+        let mut worst: f64 = 0.0;
+        for (i, ui) in u.iter().enumerate() {
+            if let Err(err) = self.law.check_state(ui) {
+                return Err(space.state_error(t, i / nn, i % nn, ui, err.reason.to_string()));
+            }
+            let mut s = 0.0;
+            for d in 0..D {
+                s += self.law.max_wave_speed(ui, &space.geometry.metric[i][d]);
+            }
+            let rate = s * space.inv_jacobian[i];
+            if !rate.is_finite() {
+                return Err(space.state_error(t, i / nn, i % nn, ui, format!("non-finite wave speed ({s:e})")));
+            }
+            worst = worst.max(rate);
+        }
+        Ok(if worst > 0.0 { cfl * 2.0 / (space.ops.n() as f64 * worst) } else { f64::INFINITY })
+    }
+}

@@ -1,0 +1,152 @@
+//! One driver shape for the one-step integrators: [`TimeIntegrator::advance`]
+//! with a fixed step or a Courant-number step.
+//!
+//! * [`TimeStep::Fixed`]: $\lceil (t_1 - t_0)/\Delta t\rceil$ equal steps of at
+//!   most $\Delta t$ (the integrators' `integrate`, bit for bit).
+//! * [`TimeStep::Courant`]: before every step, $h = c\cdot$
+//!   [`OdeSystem::stable_step`]$(t, \mathbf y)$, the last step shortened to end
+//!   at $t_1$ — what a DG run uses, the CFL limit following the solution.
+//!
+//! Both check the state's size, the growth limit and finiteness as the
+//! integrators' own drivers do, call the system's stage limiter, and return
+//! the counters of the call as [`IntegrationStats`]. The Adams integrators
+//! do not implement the trait: their step comes from their error control or
+//! their fixed-step history (a step that follows a CFL estimate would
+//! restart the history every step); their [`super::AbmStats`] convert to the
+//! common counters with `From`.
+
+use super::{
+    ExplicitRungeKutta, IntegrationStats, LowStorageRk, OdeError, OdeSystem, check_bounded, check_size, growth_bound,
+    stats_since,
+};
+
+/// How a driver chooses its steps.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum TimeStep {
+    /// Equal steps of at most this size (s).
+    Fixed(f64),
+    /// This Courant number times the system's stable step, every step.
+    Courant(f64),
+}
+
+/// A one-step integrator driven by [`TimeStep`].
+pub trait TimeIntegrator {
+    /// Order of accuracy.
+    fn order(&self) -> usize;
+
+    /// Advances `y` from `t0` to `t1`; the counters of this call.
+    fn advance<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        y: &mut [f64],
+        t0: f64,
+        t1: f64,
+        step: TimeStep,
+    ) -> Result<IntegrationStats, OdeError>;
+}
+
+/// The Courant-number loop: `step(sys, y, t, h, bound)` until `t1`.
+pub(crate) fn courant_steps<S: OdeSystem>(
+    sys: &mut S,
+    y: &mut [f64],
+    (n, growth): (usize, Option<f64>),
+    (t0, t1, courant): (f64, f64, f64),
+    mut step: impl FnMut(&mut S, &mut [f64], f64, f64, (f64, f64)) -> Result<(), OdeError>,
+) -> Result<(), OdeError> {
+    check_size(n, y.len())?;
+    if !(t1 >= t0) || !t0.is_finite() || !t1.is_finite() {
+        return Err(OdeError::InvalidParameter { field: "t_end", reason: format!("[{t0}, {t1}] is not an interval") });
+    }
+    if !(courant > 0.0 && courant.is_finite()) {
+        return Err(OdeError::InvalidParameter {
+            field: "courant",
+            reason: format!("{courant} must be positive and finite"),
+        });
+    }
+    let bound = growth_bound(y, growth);
+    check_bounded(t0, y, bound)?;
+    let mut t = t0;
+    while t < t1 {
+        let stable = sys.stable_step(t, y).map_err(|e| OdeError::rhs(t, e))?;
+        let h = courant * stable;
+        if !(h > 0.0) {
+            return Err(OdeError::InvalidParameter {
+                field: "courant",
+                reason: format!("the system's stable step at t = {t:e} s is {stable:e} s, not positive"),
+            });
+        }
+        // The last step ends at t1 exactly; a step within round-off of the end takes it there.
+        let last = t + h >= t1 - 1e-14 * t1.abs().max(1.0);
+        let hh = if last { t1 - t } else { h };
+        if !hh.is_finite() {
+            return Err(OdeError::InvalidParameter {
+                field: "courant",
+                reason: format!(
+                    "the system sets no step limit at t = {t:e} s (stable step {stable:e} s); use a fixed step"
+                ),
+            });
+        }
+        step(sys, y, t, hh, bound)?;
+        t = if last { t1 } else { t + hh };
+    }
+    Ok(())
+}
+
+impl TimeIntegrator for ExplicitRungeKutta {
+    fn order(&self) -> usize {
+        self.tableau().order
+    }
+
+    fn advance<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        y: &mut [f64],
+        t0: f64,
+        t1: f64,
+        step: TimeStep,
+    ) -> Result<IntegrationStats, OdeError> {
+        match step {
+            TimeStep::Fixed(dt) => self.integrate(sys, y, t0, t1, dt, None),
+            TimeStep::Courant(c) => {
+                let before = self.stats();
+                let size = (self.size(), self.growth_limit());
+                courant_steps(sys, y, size, (t0, t1, c), |sys, y, t, h, b| self.step_bounded(sys, t, y, h, None, b))?;
+                Ok(stats_since(self.stats(), before))
+            }
+        }
+    }
+}
+
+impl TimeIntegrator for LowStorageRk {
+    fn order(&self) -> usize {
+        self.order
+    }
+
+    fn advance<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        y: &mut [f64],
+        t0: f64,
+        t1: f64,
+        step: TimeStep,
+    ) -> Result<IntegrationStats, OdeError> {
+        match step {
+            TimeStep::Fixed(dt) => self.integrate(sys, y, t0, t1, dt, None),
+            TimeStep::Courant(c) => {
+                let before = self.stats();
+                let size = (self.size(), self.growth_limit());
+                courant_steps(sys, y, size, (t0, t1, c), |sys, y, t, h, b| self.step_bounded(sys, t, y, h, None, b))?;
+                Ok(stats_since(self.stats(), before))
+            }
+        }
+    }
+}
+
+impl From<super::AbmStats> for IntegrationStats {
+    /// The common counters (accepted and rejected steps, right-hand sides)
+    /// of an Adams integration.
+    fn from(s: super::AbmStats) -> Self {
+        IntegrationStats { steps: s.steps, rejected: s.rejected, rhs_evaluations: s.rhs_evaluations }
+    }
+}
