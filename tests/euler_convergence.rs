@@ -8,14 +8,22 @@
 //! Cartesian meshes (≥ N − 0.2 on perturbed ones).
 
 use kinspray::mesh::{CartesianMesh, UnstructuredMesh, read_gmsh};
-use kinspray::verify::ConvergenceResult;
 use kinspray::verify::studies::{EulerCase, EulerForm, MeshSpec, euler_convergence, euler_free_stream_residual};
+use kinspray::verify::{ConvergenceResult, check_pinned};
 use std::path::PathBuf;
 
-fn assert_orders(results: &[ConvergenceResult]) {
-    for r in results {
+fn assert_orders(all: &mut Vec<ConvergenceResult>, results: Vec<ConvergenceResult>) {
+    for r in &results {
         assert!(r.passes(), "order too low:\n{}", r.markdown());
     }
+    all.extend(results);
+}
+
+/// Compares the test's errors with the pinned ones in
+/// `tests/data/reference-errors/euler_convergence.json` (`kinspray::verify::reference`).
+fn pin(test: &str, all: &[ConvergenceResult]) {
+    let file = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/reference-errors/euler_convergence.json");
+    check_pinned(&file, test, all).unwrap_or_else(|e| panic!("{e}"));
 }
 
 fn doubling(c: usize, n: usize) -> Vec<usize> {
@@ -24,33 +32,41 @@ fn doubling(c: usize, n: usize) -> Vec<usize> {
 
 #[test]
 fn periodic_mms_1d_and_3d() {
+    let mut all = Vec::new();
     let m = MeshSpec::Cartesian(doubling(32, 4));
-    assert_orders(&euler_convergence::<1, 3>(EulerCase::PeriodicMms, EulerForm::Weak, 2, &m).unwrap());
+    assert_orders(&mut all, euler_convergence::<1, 3>(EulerCase::PeriodicMms, EulerForm::Weak, 2, &m).unwrap());
     let m = MeshSpec::Cartesian(doubling(4, 3));
-    assert_orders(&euler_convergence::<3, 5>(EulerCase::PeriodicMms, EulerForm::SplitRanocha, 2, &m).unwrap());
+    assert_orders(&mut all, euler_convergence::<3, 5>(EulerCase::PeriodicMms, EulerForm::SplitRanocha, 2, &m).unwrap());
+    pin("periodic_mms_1d_and_3d", &all);
 }
 
 #[test]
 fn periodic_mms_2d_weak_and_split() {
+    let mut all = Vec::new();
     for (p, c) in [(1, 8), (2, 4)] {
         for form in [EulerForm::Weak, EulerForm::SplitRanocha] {
             let m = MeshSpec::Cartesian(doubling(c, 4));
-            assert_orders(&euler_convergence::<2, 4>(EulerCase::PeriodicMms, form, p, &m).unwrap());
+            assert_orders(&mut all, euler_convergence::<2, 4>(EulerCase::PeriodicMms, form, p, &m).unwrap());
         }
     }
+    pin("periodic_mms_2d_weak_and_split", &all);
 }
 
 #[test]
 fn supersonic_si_mms() {
+    let mut all = Vec::new();
     let m = MeshSpec::Perturbed { cells: 4, levels: 4, amplitude: 0.0, seed: 0 };
-    assert_orders(&euler_convergence::<2, 4>(EulerCase::SupersonicMms, EulerForm::Weak, 3, &m).unwrap());
+    assert_orders(&mut all, euler_convergence::<2, 4>(EulerCase::SupersonicMms, EulerForm::Weak, 3, &m).unwrap());
+    pin("supersonic_si_mms", &all);
 }
 
 #[test]
 fn isentropic_vortex_p2() {
+    let mut all = Vec::new();
     // [-5, 5]^2 with exact Dirichlet data, 16, 32, 64 elements per direction.
     let m = MeshSpec::Perturbed { cells: 16, levels: 3, amplitude: 0.0, seed: 0 };
-    assert_orders(&euler_convergence::<2, 4>(EulerCase::Vortex, EulerForm::Weak, 2, &m).unwrap());
+    assert_orders(&mut all, euler_convergence::<2, 4>(EulerCase::Vortex, EulerForm::Weak, 2, &m).unwrap());
+    pin("isentropic_vortex_p2", &all);
 }
 
 #[test]

@@ -20,6 +20,7 @@ fn positive_fluxes_converge_on_every_case() {
         assert!(s.error.windows(2).all(|w| w[1] < w[0]) || s.min_order == 0.0, "{}", s.markdown());
     }
     assert_eq!(study.results.len(), cases.len() * fluxes.len() * 3);
+    pin("positive_fluxes_converge_on_every_case", &study.results);
 }
 
 #[test]
@@ -30,4 +31,12 @@ fn roe_fails_the_123_problem_with_a_clear_error() {
     assert!(msg.contains("pressure is not positive") && msg.contains("element") && msg.contains("at t ="), "{msg}");
     // The exact Godunov flux passes the same problem.
     assert!(run_shock_tube(&case, TubeFlux::Godunov, 100).failure.is_none());
+}
+
+/// Compares the test's errors with the pinned ones in
+/// `tests/data/reference-errors/shock_tubes.json` (`kinspray::verify::reference`).
+fn pin(test: &str, all: &[kinspray::verify::ConvergenceResult]) {
+    let file =
+        std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/reference-errors/shock_tubes.json");
+    kinspray::verify::check_pinned(&file, test, all).unwrap_or_else(|e| panic!("{e}"));
 }

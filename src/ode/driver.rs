@@ -5,7 +5,8 @@
 //!   most $\Delta t$ (the integrators' `integrate`, bit for bit).
 //! * [`TimeStep::Courant`]: before every step, $h = c\cdot$
 //!   [`OdeSystem::stable_step`]$(t, \mathbf y)$, the last step shortened to end
-//!   at $t_1$ — what a DG run uses, the CFL limit following the solution.
+//!   at $t_1$ — what a DG run uses, the CFL limit following the solution. A
+//!   system without a finite stable step is an error here (use a fixed step).
 //!
 //! Both check the state's size, the growth limit and finiteness as the
 //! integrators' own drivers do, call the system's stage limiter, and return
@@ -76,10 +77,7 @@ pub(crate) fn courant_steps<S: OdeSystem>(
                 reason: format!("the system's stable step at t = {t:e} s is {stable:e} s, not positive"),
             });
         }
-        // The last step ends at t1 exactly; a step within round-off of the end takes it there.
-        let last = t + h >= t1 - 1e-14 * t1.abs().max(1.0);
-        let hh = if last { t1 - t } else { h };
-        if !hh.is_finite() {
+        if !h.is_finite() {
             return Err(OdeError::InvalidParameter {
                 field: "courant",
                 reason: format!(
@@ -87,6 +85,9 @@ pub(crate) fn courant_steps<S: OdeSystem>(
                 ),
             });
         }
+        // The last step ends at t1 exactly; a step within round-off of the end takes it there.
+        let last = t + h >= t1 - 1e-14 * t1.abs().max(1.0);
+        let hh = if last { t1 - t } else { h };
         step(sys, y, t, hh, bound)?;
         t = if last { t1 } else { t + hh };
     }

@@ -12,8 +12,10 @@
 mod convergence;
 mod exact;
 mod mms;
+pub mod reference;
 pub mod studies;
 
 pub use convergence::{ConvergenceResult, least_squares_order, pairwise_orders};
 pub use exact::{AdvectedSine, ExactSolution, ProductSine};
 pub use mms::{ManufacturedSource, manufactured_source};
+pub use reference::check_pinned;
