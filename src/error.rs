@@ -22,6 +22,9 @@ pub enum Error {
     /// A quadrature rule or basis was asked for an unsupported size.
     #[error(transparent)]
     Basis(#[from] crate::basis::BasisError),
+    /// A quadrature rule.
+    #[error(transparent)]
+    Quadrature(#[from] crate::quadrature::QuadratureError),
     /// A gas law or relation was given an invalid parameter or state.
     #[error(transparent)]
     Gas(#[from] crate::gas::GasError),

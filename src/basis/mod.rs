@@ -28,16 +28,9 @@ use thiserror::Error;
 #[derive(Debug, Error, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum BasisError {
-    /// A rule was asked for fewer points than it has.
-    #[error("{rule} rule needs at least {min} points, asked for {n}")]
-    TooFewPoints {
-        /// Name of the rule.
-        rule: &'static str,
-        /// Points asked for.
-        n: usize,
-        /// Smallest valid number.
-        min: usize,
-    },
+    /// A quadrature rule could not be built.
+    #[error(transparent)]
+    Quadrature(#[from] crate::quadrature::QuadratureError),
     /// Two interpolation nodes coincide.
     #[error("interpolation nodes {i} and {j} coincide (x = {x})")]
     RepeatedNode {

@@ -138,4 +138,7 @@ pub enum DgError {
     /// The reference operators could not be built.
     #[error(transparent)]
     Basis(#[from] crate::basis::BasisError),
+    /// The quadrature rule of the reference operators could not be built.
+    #[error(transparent)]
+    Quadrature(#[from] crate::quadrature::QuadratureError),
 }

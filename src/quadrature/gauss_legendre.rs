@@ -1,13 +1,12 @@
 //! Gauss–Legendre quadrature: nodes are the roots of $P_n$, weights
 //! $w_i = 2 / \big((1 - x_i^2)\, P_n'(x_i)^2\big)$ (Abramowitz & Stegun 25.4.29).
 
-use super::{QuadratureKind, QuadratureRule, legendre_and_derivative};
-use crate::basis::BasisError;
+use super::{QuadratureError, QuadratureKind, QuadratureRule, legendre_and_derivative};
 
 /// The $n$-point Gauss–Legendre rule on $[-1, 1]$ (exact for degree $2n - 1$).
-pub fn gauss_legendre(n: usize) -> Result<QuadratureRule, BasisError> {
+pub fn gauss_legendre(n: usize) -> Result<QuadratureRule, QuadratureError> {
     if n == 0 {
-        return Err(BasisError::TooFewPoints { rule: "Gauss-Legendre", n, min: 1 });
+        return Err(QuadratureError::TooFewPoints { rule: "Gauss-Legendre", n, min: 1 });
     }
     let mut nodes = vec![0.0; n];
     let mut weights = vec![0.0; n];

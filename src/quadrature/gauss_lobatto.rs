@@ -4,14 +4,13 @@
 //! method on $q = P_{N+1} - P_{N-1}$, which vanishes at the LGL nodes
 //! (Kopriva 2009, Alg. 25).
 
-use super::{QuadratureKind, QuadratureRule, legendre_and_derivative};
-use crate::basis::BasisError;
+use super::{QuadratureError, QuadratureKind, QuadratureRule, legendre_and_derivative};
 
 /// The $n$-point Gauss–Lobatto–Legendre rule on $[-1, 1]$, $n \ge 2$ (exact for
 /// degree $2n - 3$).
-pub fn gauss_lobatto(n: usize) -> Result<QuadratureRule, BasisError> {
+pub fn gauss_lobatto(n: usize) -> Result<QuadratureRule, QuadratureError> {
     if n < 2 {
-        return Err(BasisError::TooFewPoints { rule: "Gauss-Lobatto", n, min: 2 });
+        return Err(QuadratureError::TooFewPoints { rule: "Gauss-Lobatto", n, min: 2 });
     }
     let big_n = n - 1;
     let nf = big_n as f64;

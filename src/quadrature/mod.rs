@@ -20,6 +20,23 @@ pub use gauss_legendre::gauss_legendre;
 pub use gauss_lobatto::gauss_lobatto;
 
 use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// Errors of the quadrature rules.
+#[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum QuadratureError {
+    /// A rule was asked for fewer points than it has.
+    #[error("{rule} rule needs at least {min} points, asked for {n}")]
+    TooFewPoints {
+        /// Name of the rule.
+        rule: &'static str,
+        /// Points asked for.
+        n: usize,
+        /// Smallest valid number.
+        min: usize,
+    },
+}
 
 /// The family of a quadrature rule.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]

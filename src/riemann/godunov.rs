@@ -6,7 +6,7 @@
 //! a non-finite flux (the DG solver checks states before it calls fluxes).
 
 use super::NumericalFlux;
-use super::exact::{ExactRiemannSolver, RiemannState};
+use super::{ExactRiemannSolver, RiemannState};
 use crate::equations::{ConservationLaw, Euler, Primitive, dot};
 use crate::real::Real;
 

@@ -20,7 +20,6 @@
 
 mod central;
 mod entropy_conservative;
-mod exact;
 mod godunov;
 mod hll;
 mod hllc;
@@ -31,9 +30,11 @@ mod roe;
 mod rusanov;
 mod upwind;
 
+/// The exact Riemann solver lives with the Euler equations (it is their exact
+/// solution, and the Guermond–Popov wave-speed bound needs it); re-exported here.
+pub use crate::equations::euler::{ExactRiemannSolver, RiemannError, RiemannSolution, RiemannState, StarState, Wave};
 pub use central::Central;
 pub use entropy_conservative::BurgersEntropyConservative;
-pub use exact::{ExactRiemannSolver, RiemannError, RiemannSolution, RiemannState, StarState, Wave};
 pub use godunov::ExactGodunov;
 pub use hll::Hll;
 pub use hllc::Hllc;

@@ -23,8 +23,10 @@
 //! Wave-speed estimates for the approximate Riemann solvers are in
 //! [`WaveSpeedEstimate`].
 
+mod exact_riemann;
 mod wave_speeds;
 
+pub use exact_riemann::{ExactRiemannSolver, RiemannError, RiemannSolution, RiemannState, StarState, Wave};
 pub(crate) use wave_speeds::SideState;
 pub use wave_speeds::{WaveSpeedEstimate, guermond_popov_max_speed};
 

@@ -90,7 +90,7 @@ fn guermond_popov_bounds<T: Real>(gamma: f64, l: (T, T, T), r: (T, T, T)) -> (T,
         let den = al * l.2.powf(-z) + ar * r.2.powf(-z);
         (num / den).powf(1.0 / z)
     } else {
-        let solver = crate::riemann::ExactRiemannSolver::new(gamma);
+        let solver = super::ExactRiemannSolver::new(gamma);
         match solver.star_pressure(l, r) {
             Ok(p) => p * T::c(1.0 + 1e-12),
             // Vacuum or invalid input: the rarefaction heads bound the fan.
