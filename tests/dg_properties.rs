@@ -41,8 +41,8 @@ fn free_stream_is_preserved_on_perturbed_unstructured_meshes() {
         assert!(r2 < 1e-12 && r3 < 1e-12, "N={p}: 2-D {r2:e}, 3-D {r3:e}");
         // The discrete metric identities themselves.
         let op = kinspray::dg::DgOperators::new(p).unwrap();
-        let g3 = MeshGeometry::new(&m3, &op.nodes, &op.d).unwrap();
-        assert!(g3.metric_identity_residual(&op.d) < 1e-14, "N={p}");
+        let g3 = MeshGeometry::new(&m3, op.nodes(), op.d()).unwrap();
+        assert!(g3.metric_identity_residual(op.d()) < 1e-14, "N={p}");
         assert!(g3.face_normal_mismatch(&m3) < 1e-14, "N={p}");
     }
 }
@@ -74,14 +74,14 @@ fn gmsh_hex_mesh_is_read_and_usable() {
 fn matched_face_nodes_coincide_on_gmsh_and_hex_meshes() {
     fn check<const D: usize>(m: &UnstructuredMesh<D>, p: usize) {
         let op = kinspray::dg::DgOperators::new(p).unwrap();
-        let g = MeshGeometry::new(m, &op.nodes, &op.d).unwrap();
+        let g = MeshGeometry::new(m, op.nodes(), op.d()).unwrap();
         let t = kinspray::basis::TensorIndex::<D>::new(p + 1);
         let nn = t.len();
         for fc in m.interior_faces() {
             for k in 0..t.face_len() {
                 let k1 = fc.orientation.map_node(k, p + 1, D - 1);
-                let a = g.x[fc.elements[0] * nn + t.face_to_volume(fc.local[0] / 2, fc.local[0] % 2, k)];
-                let b = g.x[fc.elements[1] * nn + t.face_to_volume(fc.local[1] / 2, fc.local[1] % 2, k1)];
+                let a = g.x()[fc.elements[0] * nn + t.face_to_volume(fc.local[0] / 2, fc.local[0] % 2, k)];
+                let b = g.x()[fc.elements[1] * nn + t.face_to_volume(fc.local[1] / 2, fc.local[1] % 2, k1)];
                 let d: f64 = (0..D).map(|c| (a[c] - b[c]).powi(2)).sum::<f64>().sqrt();
                 assert!(d < 1e-13, "face {fc:?} node {k}: {a:?} vs {b:?}");
             }

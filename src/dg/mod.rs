@@ -73,6 +73,16 @@ pub enum Parallelism {
     Rayon,
 }
 
+impl std::fmt::Display for Parallelism {
+    /// `serial`, `rayon`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Parallelism::Serial => "serial",
+            Parallelism::Rayon => "rayon",
+        })
+    }
+}
+
 use thiserror::Error;
 
 /// Largest polynomial degree supported (line buffers live on the stack).

@@ -8,13 +8,13 @@ use crate::quadrature::gauss_lobatto;
 #[derive(Clone, Debug)]
 pub struct DgOperators {
     /// Polynomial degree.
-    pub degree: usize,
+    pub(crate) degree: usize,
     /// LGL nodes.
-    pub nodes: Vec<f64>,
+    pub(crate) nodes: Vec<f64>,
     /// LGL weights.
-    pub weights: Vec<f64>,
+    pub(crate) weights: Vec<f64>,
     /// Lagrange basis on the nodes.
-    pub basis: LagrangeBasis,
+    pub(crate) basis: LagrangeBasis,
     /// Differentiation matrix $D_{ij} = \ell_j'(x_i)$.
     pub d: DenseMatrix,
     /// Weak-form derivative $\hat D_{im} = -D_{mi} w_m / w_i$, row-major.
@@ -67,6 +67,46 @@ impl DgOperators {
     /// Nodes per direction.
     pub fn n(&self) -> usize {
         self.degree + 1
+    }
+
+    /// Polynomial degree.
+    pub fn degree(&self) -> usize {
+        self.degree
+    }
+
+    /// The nodes (LGL; the centre at degree 0).
+    pub fn nodes(&self) -> &[f64] {
+        &self.nodes
+    }
+
+    /// The quadrature weights of the nodes.
+    pub fn weights(&self) -> &[f64] {
+        &self.weights
+    }
+
+    /// The Lagrange basis on the nodes.
+    pub fn basis(&self) -> &LagrangeBasis {
+        &self.basis
+    }
+
+    /// The differentiation matrix $D_{ij} = \ell_j'(x_i)$.
+    pub fn d(&self) -> &DenseMatrix {
+        &self.d
+    }
+
+    /// The weak-form derivative $\hat D_{im} = -D_{mi} w_m / w_i$, row-major.
+    pub fn d_weak(&self) -> &[f64] {
+        &self.d_weak
+    }
+
+    /// The split-form derivative $2D - \operatorname{diag}(B)/w$, row-major.
+    pub fn d_split(&self) -> &[f64] {
+        &self.d_split
+    }
+
+    /// $1 / w_0$, the surface lifting factor.
+    pub fn inv_w_boundary(&self) -> f64 {
+        self.inv_w_boundary
     }
 }
 

@@ -39,27 +39,27 @@ pub fn determinant<const D: usize>(a: &[[f64; D]; D]) -> f64 {
 #[derive(Clone, Debug)]
 pub struct MeshGeometry<const D: usize> {
     /// Nodes per direction.
-    pub n: usize,
+    pub(crate) n: usize,
     /// Physical node coordinates, element-major.
-    pub x: Vec<[f64; D]>,
+    pub(crate) x: Vec<[f64; D]>,
     /// Jacobian $J$ per node.
-    pub jacobian: Vec<f64>,
+    pub(crate) jacobian: Vec<f64>,
     /// Scaled contravariant vectors: `metric[node][i]` is $J\mathbf a^i$.
-    pub metric: Vec<[[f64; D]; D]>,
+    pub(crate) metric: Vec<[[f64; D]; D]>,
     /// Unit normal out of side 0 at each interior-face node (face-major, side-0 ordering).
-    pub interior_normal: Vec<[f64; D]>,
+    pub(crate) interior_normal: Vec<[f64; D]>,
     /// Surface Jacobian $|J\mathbf a^d|$ at each interior-face node.
-    pub interior_scale: Vec<f64>,
+    pub(crate) interior_scale: Vec<f64>,
     /// Outward unit normal at each boundary-face node.
-    pub boundary_normal: Vec<[f64; D]>,
+    pub(crate) boundary_normal: Vec<[f64; D]>,
     /// Surface Jacobian at each boundary-face node.
-    pub boundary_scale: Vec<f64>,
+    pub(crate) boundary_scale: Vec<f64>,
     /// Coordinates of each boundary-face node.
-    pub boundary_x: Vec<[f64; D]>,
+    pub(crate) boundary_x: Vec<[f64; D]>,
     /// Degree 0 only: the $2^D$ vertices of each element in tensor order
     /// (element-major), for output of the cells; empty at degree ≥ 1, where
     /// the nodes include the corners.
-    pub corners: Vec<[f64; D]>,
+    pub(crate) corners: Vec<[f64; D]>,
 }
 
 /// `out = D_dir applied to f` on one element's nodal values.
@@ -74,6 +74,56 @@ fn derivative<const D: usize>(t: &TensorIndex<D>, dm: &DenseMatrix, dir: usize, 
 }
 
 impl<const D: usize> MeshGeometry<D> {
+    /// Nodes per direction.
+    pub fn n(&self) -> usize {
+        self.n
+    }
+
+    /// Physical node coordinates, element-major.
+    pub fn x(&self) -> &[[f64; D]] {
+        &self.x
+    }
+
+    /// Jacobian $J$ per node.
+    pub fn jacobian(&self) -> &[f64] {
+        &self.jacobian
+    }
+
+    /// Scaled contravariant vectors: `metric()[node][i]` is $J\mathbf a^i$.
+    pub fn metric(&self) -> &[[[f64; D]; D]] {
+        &self.metric
+    }
+
+    /// Unit normal out of side 0 at each interior-face node (face-major, side-0 ordering).
+    pub fn interior_normal(&self) -> &[[f64; D]] {
+        &self.interior_normal
+    }
+
+    /// Surface Jacobian $|J\mathbf a^d|$ at each interior-face node.
+    pub fn interior_scale(&self) -> &[f64] {
+        &self.interior_scale
+    }
+
+    /// Outward unit normal at each boundary-face node.
+    pub fn boundary_normal(&self) -> &[[f64; D]] {
+        &self.boundary_normal
+    }
+
+    /// Surface Jacobian at each boundary-face node.
+    pub fn boundary_scale(&self) -> &[f64] {
+        &self.boundary_scale
+    }
+
+    /// Coordinates of each boundary-face node.
+    pub fn boundary_x(&self) -> &[[f64; D]] {
+        &self.boundary_x
+    }
+
+    /// Degree 0 only: the $2^D$ vertices of each element in tensor order (element-major); empty at degree ≥ 1, where the nodes include the corners.
+    pub fn corners(&self) -> &[[f64; D]] {
+        &self.corners
+    }
+
     /// Geometry at the tensor product of `nodes` (ascending, containing ±1
     /// for face data to be meaningful), with `dmat` their differentiation
     /// matrix.

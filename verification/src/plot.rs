@@ -164,11 +164,7 @@ fn adams_radius(k: usize, scheme: kinspray::ode::stability::AdamsScheme, z: C) -
                 (y1, cmul(z, y1))
             }
             AdamsScheme::PredictorCorrector(mode) => {
-                let m_corr = match mode {
-                    AbmMode::Explicit => 0,
-                    AbmMode::Pec | AbmMode::Pece => 1,
-                    AbmMode::Iterated(m) => m as usize,
-                };
+                let m_corr = mode.corrections();
                 let mut yc = ab;
                 let mut hf = cmul(z, yc);
                 for _ in 0..m_corr {

@@ -8,8 +8,8 @@ use kinspray::ode::stability::{AdamsScheme, adams_real_stability_interval};
 use kinspray::verify::ConvergenceResult;
 use kinspray::verify::studies::{
     DragRelaxation, MeshSpec, RkMethod, ScalarCase, TestProblem, adams_convergence, adams_stepping_stability,
-    adams_steps, cheapest_per_error, default_steps, mode_name, ode_work_precision, rk_convergence,
-    rk_stability_interval, scalar_convergence,
+    adams_steps, cheapest_per_error, default_steps, ode_work_precision, rk_convergence, rk_stability_interval,
+    scalar_convergence,
 };
 use std::path::PathBuf;
 
@@ -378,7 +378,7 @@ fn adams_jobs(_quick: bool) -> Vec<(String, Job)> {
         for mode in [AbmMode::Explicit, AbmMode::Pec, AbmMode::Pece, AbmMode::Iterated(2)] {
             for prob in [TestProblem::Kepler(0.3), TestProblem::ProtheroRobinson(-1.0), TestProblem::ExpSin] {
                 jobs.push((
-                    format!("k={k} {} {}", mode_name(mode), prob.name()),
+                    format!("k={k} {} {}", mode, prob.name()),
                     Box::new(move || {
                         adams_convergence(k, mode, prob, &adams_steps(k, mode, prob))
                             .map(|r| vec![r])

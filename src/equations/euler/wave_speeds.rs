@@ -27,6 +27,7 @@ use crate::real::Real;
 
 /// How an approximate Riemann solver bounds the wave fan.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum WaveSpeedEstimate {
     /// $\pm\max(|v_n| + a)$ over both sides.
     #[default]
@@ -37,6 +38,18 @@ pub enum WaveSpeedEstimate {
     Einfeldt,
     /// Guermond & Popov (2016), a guaranteed upper bound.
     GuermondPopov,
+}
+
+impl std::fmt::Display for WaveSpeedEstimate {
+    /// `naive`, `Davis`, `Einfeldt`, `Guermond-Popov`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            WaveSpeedEstimate::Naive => "naive",
+            WaveSpeedEstimate::Davis => "Davis",
+            WaveSpeedEstimate::Einfeldt => "Einfeldt",
+            WaveSpeedEstimate::GuermondPopov => "Guermond-Popov",
+        })
+    }
 }
 
 /// Everything a flux needs of one state along a normal, computed once.

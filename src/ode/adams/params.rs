@@ -11,6 +11,7 @@ pub(crate) const HIST_LEN: usize = HIST;
 
 /// Predictor–corrector mode.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[non_exhaustive]
 pub enum AbmMode {
     /// Adams–Bashforth alone (predict, evaluate); fixed steps only, since
     /// Milne's error estimate needs the corrector.
@@ -21,6 +22,30 @@ pub enum AbmMode {
     Pece,
     /// P(EC)^m E: the corrector iterated `m` ≥ 1 times, then a final evaluation.
     Iterated(u8),
+}
+
+impl AbmMode {
+    /// Corrector applications per step: 0 for Adams–Bashforth alone, 1 for
+    /// PEC and PECE, $m$ for P(EC)^m E.
+    pub fn corrections(self) -> usize {
+        match self {
+            AbmMode::Explicit => 0,
+            AbmMode::Pec | AbmMode::Pece => 1,
+            AbmMode::Iterated(m) => m as usize,
+        }
+    }
+}
+
+impl std::fmt::Display for AbmMode {
+    /// `AB`, `PEC`, `PECE`, `P(EC)^mE`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            AbmMode::Explicit => f.write_str("AB"),
+            AbmMode::Pec => f.write_str("PEC"),
+            AbmMode::Pece => f.write_str("PECE"),
+            AbmMode::Iterated(m) => write!(f, "P(EC)^{m}E"),
+        }
+    }
 }
 
 /// Fixed or adaptive steps.
@@ -56,6 +81,7 @@ impl StepControl {
 
 /// What to do when the step is limited by stability rather than accuracy.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub enum StiffnessPolicy {
     /// Do not estimate.
     Ignore,
@@ -63,6 +89,17 @@ pub enum StiffnessPolicy {
     Detect,
     /// Return [`OdeError::Stiff`](crate::ode::OdeError::Stiff).
     Fail,
+}
+
+impl std::fmt::Display for StiffnessPolicy {
+    /// `ignore`, `detect`, `fail`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            StiffnessPolicy::Ignore => "ignore",
+            StiffnessPolicy::Detect => "detect",
+            StiffnessPolicy::Fail => "fail",
+        })
+    }
 }
 
 /// Settings of the Adams integrator.

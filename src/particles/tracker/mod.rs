@@ -51,6 +51,7 @@ use serde::{Deserialize, Serialize};
 
 /// The drag law of a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum DragModel {
     /// Stokes.
     Stokes,
@@ -64,6 +65,20 @@ pub enum DragModel {
     Henderson,
     /// Loth (2008).
     Loth,
+}
+
+impl std::fmt::Display for DragModel {
+    /// The law's name ([`DragLaw::name`]).
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            DragModel::Stokes => Stokes.name(),
+            DragModel::SchillerNaumann => SchillerNaumann.name(),
+            DragModel::Cunningham(c) => StokesCunningham(*c).name(),
+            DragModel::Epstein(e) => e.name(),
+            DragModel::Henderson => Henderson.name(),
+            DragModel::Loth => Loth.name(),
+        })
+    }
 }
 
 impl DragModel {
@@ -82,11 +97,22 @@ impl DragModel {
 
 /// The heat-transfer law of a run.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub enum HeatModel {
     /// Ranz–Marshall (continuum).
     RanzMarshall,
     /// Carlson–Hoglund (rarefied, compressible).
     CarlsonHoglund,
+}
+
+impl std::fmt::Display for HeatModel {
+    /// The law's name ([`HeatTransferLaw::name`]).
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            HeatModel::RanzMarshall => RanzMarshall.name(),
+            HeatModel::CarlsonHoglund => CarlsonHoglund.name(),
+        })
+    }
 }
 
 impl HeatModel {

@@ -5,16 +5,6 @@ use crate::ode::stability::{AdamsScheme, adams_real_stability_interval};
 use crate::ode::{AbmMode, AbmParams, AdamsBashforthMoulton, FnSystem, OdeError, StepControl, StiffnessPolicy};
 use crate::verify::ConvergenceResult;
 
-/// Mode name for reports.
-pub fn mode_name(mode: AbmMode) -> String {
-    match mode {
-        AbmMode::Explicit => "AB".into(),
-        AbmMode::Pec => "PEC".into(),
-        AbmMode::Pece => "PECE".into(),
-        AbmMode::Iterated(m) => format!("P(EC)^{m}E"),
-    }
-}
-
 /// Fixed-step parameters.
 pub fn fixed(order: usize, mode: AbmMode, h: f64) -> AbmParams {
     AbmParams {
@@ -64,7 +54,8 @@ pub fn adams_convergence(
         err.push(y.iter().zip(&exact).fold(0.0f64, |m, (a, b)| m.max((a - b).abs())));
     }
     let p = order as f64;
-    let name = if mode == AbmMode::Explicit { format!("AB{order}") } else { format!("ABM{order} {}", mode_name(mode)) };
+    let name =
+        if mode == AbmMode::Explicit { format!("AB{order}") } else { format!("ABM{order} {}", mode.to_string()) };
     Ok(ConvergenceResult::new(
         "adams-order",
         &format!("{name} / {}", problem.name()),
@@ -82,7 +73,7 @@ pub fn adams_convergence(
     .with_fit_from(1)
     .with_tag("method", if mode == AbmMode::Explicit { "AB" } else { "ABM" })
     .with_tag("order", order)
-    .with_tag("mode", mode_name(mode))
+    .with_tag("mode", mode.to_string())
     .with_tag("problem", problem.name()))
 }
 

@@ -9,7 +9,7 @@ mod rk_order;
 mod shock_tubes;
 mod work_precision;
 
-pub use adams_order::{adams_convergence, adams_stepping_stability, adams_steps, fixed, mode_name};
+pub use adams_order::{adams_convergence, adams_stepping_stability, adams_steps, fixed};
 pub use dg_scalar::{MeshSpec, ScalarCase, free_stream_residual, scalar_convergence};
 pub use euler_smooth::{
     EulerCase, EulerForm, EulerRk, EulerWorkPoint, IsentropicVortex, PeriodicEulerMms, SupersonicMms, VortexFlux,

@@ -230,7 +230,7 @@ fn integrate<F: NumericalFlux<1, 3, Euler<1>>>(
         )
         .map_err(|e| DgError::InvalidParameter { field: "case", reason: e.to_string() })?;
     let (mut er, mut ev, mut ep) = (0.0, 0.0, 0.0);
-    for (c, x) in u.iter().zip(&dg.space().geometry().x) {
+    for (c, x) in u.iter().zip(dg.space().node_coordinates()) {
         let w = law.primitive(c).map_err(|e| DgError::InvalidState {
             time: t,
             element: 0,

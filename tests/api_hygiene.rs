@@ -1,5 +1,6 @@
-//! The module layering of `docs/architecture.md`: a module imports only
-//! modules before it in [`ORDER`] (doc comments may link anywhere).
+//! API hygiene. The module layering of `docs/architecture.md`: a module imports only
+//! modules before it in [`ORDER`] (doc comments may link anywhere); mode
+//! enums print their names.
 
 use std::path::{Path, PathBuf};
 
@@ -80,4 +81,21 @@ fn the_scan_sees_code_and_skips_comments() {
     let refs =
         code_references("use crate::dg::Dg;\n/// [`crate::io`]\nlet x = crate::gas::IdealGas::AIR; // crate::verify\n");
     assert_eq!(refs, vec![(1, "dg".to_string()), (3, "gas".to_string())]);
+}
+
+#[test]
+fn mode_enums_print_their_names() {
+    use kinspray::dg::Parallelism;
+    use kinspray::equations::WaveSpeedEstimate;
+    use kinspray::ode::{AbmMode, StiffnessPolicy};
+    use kinspray::particles::tracker::{DragModel, HeatModel};
+    let modes: Vec<String> =
+        [AbmMode::Explicit, AbmMode::Pec, AbmMode::Pece, AbmMode::Iterated(3)].iter().map(|m| m.to_string()).collect();
+    assert_eq!(modes, ["AB", "PEC", "PECE", "P(EC)^3E"]);
+    assert_eq!(AbmMode::Iterated(3).corrections(), 3);
+    assert_eq!(StiffnessPolicy::Detect.to_string(), "detect");
+    assert_eq!(Parallelism::Serial.to_string(), "serial");
+    assert_eq!(WaveSpeedEstimate::GuermondPopov.to_string(), "Guermond-Popov");
+    assert_eq!(DragModel::Loth.to_string(), kinspray::particles::drag::DragLaw::name(&kinspray::particles::drag::Loth));
+    assert!(!HeatModel::RanzMarshall.to_string().is_empty());
 }
