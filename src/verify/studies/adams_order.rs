@@ -54,8 +54,7 @@ pub fn adams_convergence(
         err.push(y.iter().zip(&exact).fold(0.0f64, |m, (a, b)| m.max((a - b).abs())));
     }
     let p = order as f64;
-    let name =
-        if mode == AbmMode::Explicit { format!("AB{order}") } else { format!("ABM{order} {}", mode.to_string()) };
+    let name = if mode == AbmMode::Explicit { format!("AB{order}") } else { format!("ABM{order} {mode}") };
     Ok(ConvergenceResult::new(
         "adams-order",
         &format!("{name} / {}", problem.name()),
