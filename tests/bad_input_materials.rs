@@ -6,6 +6,7 @@
 //! the probes below returned numbers (0 Pa, −1e8 Pa, −2313 K, NaN) instead
 //! of errors.
 
+use kinspray::gas::IdealGas;
 use kinspray::materials::cards::{self, MetalCard};
 use kinspray::materials::hugoniot::{LinearHugoniot, flyer_plate};
 use kinspray::materials::{
@@ -80,7 +81,7 @@ proptest! {
     #[test]
     fn ideal_and_stiffened_gas_are_on_their_hugoniots(ratio in 1.0001f64..5.5, p_inf in 0.0f64..6e8) {
         let water = StiffenedGas { name: "sg".into(), gamma: 4.4, p_inf, rho_ref: 1000.0 };
-        let air = IdealGasEos { gamma: 1.4, cv: 717.5, rho_ref: 1.2 };
+        let air = IdealGasEos { gas: IdealGas::new(1.4, 287.0).unwrap(), rho_ref: 1.2 };
         rankine_hugoniot(&water, 4.4, p_inf, 1000.0, 1e5, ratio)?;
         rankine_hugoniot(&air, 1.4, 0.0, 1.2, 1e5, ratio)?;
     }
@@ -122,7 +123,7 @@ fn eos_states_outside_the_domain_are_errors() {
     for (rho, e) in [(f64::NAN, 0.0), (-1.0, 0.0), (0.0, 0.0), (8930.0, f64::NAN), (8930.0, f64::INFINITY)] {
         assert!(cu.pressure(rho, e).is_err(), "({rho}, {e})");
     }
-    let ideal = IdealGasEos { gamma: 1.4, cv: 717.5, rho_ref: 1.2 };
+    let ideal = IdealGasEos { gas: IdealGas::new(1.4, 287.0).unwrap(), rho_ref: 1.2 };
     assert!(ideal.pressure(1.2, -1.0).is_err(), "negative absolute energy");
     assert!(ideal.temperature(1.2, -1.0).is_err());
     let water = StiffenedGas { name: "water".into(), gamma: 4.4, p_inf: 6e8, rho_ref: 1000.0 };
@@ -145,8 +146,10 @@ fn eos_parameters_are_checked() {
         let err = bad.pressure(8930.0, 0.0).unwrap_err();
         assert!(matches!(err, MaterialError::InvalidParameter { .. }), "{err}");
     }
-    let err = IdealGasEos { gamma: 1.0, cv: 717.5, rho_ref: 1.2 }.pressure(1.0, 1.0).unwrap_err();
-    assert!(err.to_string().contains("gamma"), "{err}");
+    // The gas is validated when it is built (gamma > 1), the reference density here.
+    assert!(IdealGas::new(1.0, 287.0).unwrap_err().to_string().contains("gamma"));
+    let err = IdealGasEos { gas: IdealGas::new(1.4, 287.0).unwrap(), rho_ref: -1.0 }.pressure(1.0, 1.0).unwrap_err();
+    assert!(err.to_string().contains("rho_ref"), "{err}");
     // Gamma0 eta >= 2 would reverse the cold-curve pressure: an error, not a negative pressure.
     let odd = MieGruneisen { gamma0: 6.0, s: 1.0, ..cu };
     assert!(odd.pressure(8930.0 * 2.0, 0.0).is_err());

@@ -262,3 +262,44 @@ fn extremes_stay_finite() {
         assert!(pt.pressure >= 0.0 && pt.equivalent_stress() == 0.0);
     }
 }
+
+/// Enum dispatch changes nothing: a `Material` built from a card gives the
+/// card's pressures, sound speeds, flow stresses and material-point updates
+/// bit for bit, and a list of materials of different kinds is one type.
+#[test]
+fn any_material_dispatches_to_its_card() {
+    use kinspray::gas::IdealGas;
+    use kinspray::materials::{AnyEos, AnyStrength, IdealGasEos, Material};
+    let cu = cards::ofhc_copper();
+    let al2o3 = cards::alumina_ad995();
+    let air = IdealGasEos { gas: IdealGas::new(1.4, 287.0).unwrap(), rho_ref: 1.2 };
+    let cell: Vec<Material> = vec![cu.clone().into(), al2o3.clone().into(), Material::fluid(air.clone())];
+    for m in &cell {
+        m.validate().unwrap();
+    }
+    assert_eq!(cell[2].name(), "ideal gas");
+    assert_eq!(cell[2].strength.shear_modulus(), 0.0);
+    assert_eq!(cell[2].strength.flow_stress(&input(0.1, 1e3, 300.0)).unwrap(), 0.0);
+    for (rho, e) in [(8930.0, 0.0), (9500.0, 1e5), (8500.0, 2e4)] {
+        assert_eq!(cell[0].eos.pressure(rho, e).unwrap(), cu.eos.pressure(rho, e).unwrap());
+        assert_eq!(cell[0].eos.sound_speed(rho, e).unwrap(), cu.eos.sound_speed(rho, e).unwrap());
+        assert_eq!(cell[0].eos.temperature(rho, e).unwrap(), cu.eos.temperature(rho, e).unwrap());
+    }
+    assert_eq!(cell[2].eos.pressure(1.2, 2.5e5).unwrap(), air.pressure(1.2, 2.5e5).unwrap());
+    let s = input(0.2, 1e5, 400.0);
+    assert_eq!(cell[0].strength.flow_stress(&s).unwrap(), cu.strength.flow_stress(&s).unwrap());
+    assert_eq!(cell[1].strength.flow_stress(&s).unwrap(), al2o3.strength.flow_stress(&s).unwrap());
+    assert_eq!(cell[1].strength.bulking(), al2o3.strength.bulking());
+    assert_eq!(cell[1].strength.min_pressure(0.5), al2o3.strength.min_pressure(0.5));
+    assert!(matches!(cell[1].eos, AnyEos::Jh2Polynomial(_)) && matches!(cell[0].strength, AnyStrength::JohnsonCook(_)));
+    // The same update through the enum and through the card.
+    let l = [[-1e5, 0.0, 0.0], [0.0, 5e4, 0.0], [0.0, 0.0, 5e4]];
+    let mut a = MaterialPoint::at_rest(cu.eos.rho0, 298.0).unwrap();
+    let mut b = a;
+    let thermal = cell[0].thermal.unwrap();
+    for _ in 0..20 {
+        update_material_point(&cu.eos, &cu.strength, &cu.thermal, &l, 1e-8, &mut a).unwrap();
+        update_material_point(&cell[0].eos, &cell[0].strength, &thermal, &l, 1e-8, &mut b).unwrap();
+    }
+    assert_eq!(a, b);
+}

@@ -2,6 +2,7 @@
 
 use super::MaterialError;
 use super::validate::{non_negative, param, positive};
+use crate::gas::IdealGas;
 use crate::real::Real;
 use num_dual::Dual64;
 
@@ -85,13 +86,13 @@ fn check_energy_non_negative<T: Real>(name: &str, rho: T, e: T) -> Result<(), Ma
     Ok(())
 }
 
-/// Ideal gas $p = (\gamma - 1)\rho e$, $T = e / c_v$.
+/// Ideal gas $p = (\gamma - 1)\rho e$, $T = e / c_v$ with $c_v = R/(\gamma - 1)$:
+/// the gas of the Euler equations ([`crate::gas::IdealGas`], validated when
+/// it is built) as an equation of state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct IdealGasEos {
-    /// Ratio of specific heats.
-    pub gamma: f64,
-    /// Specific heat at constant volume (J/(kg K)).
-    pub cv: f64,
+    /// The gas ($\gamma$ and $R$).
+    pub gas: IdealGas,
     /// Density reported as the reference (kg/m³).
     pub rho_ref: f64,
 }
@@ -104,19 +105,17 @@ impl EquationOfState for IdealGasEos {
         self.rho_ref
     }
     fn validate(&self) -> Result<(), MaterialError> {
-        param(self.name(), "gamma", self.gamma, self.gamma > 1.0 && self.gamma.is_finite(), "> 1 and finite")?;
-        positive(self.name(), "cv", self.cv)?;
         positive(self.name(), "rho_ref", self.rho_ref)
     }
     fn pressure<T: Real>(&self, rho: T, e: T) -> Result<T, MaterialError> {
         self.validate()?;
         check_rho(self.name(), rho, e)?;
         check_energy_non_negative(self.name(), rho, e)?;
-        finite_pressure(self.name(), T::c(self.gamma - 1.0) * rho * e, rho, e)
+        finite_pressure(self.name(), self.gas.pressure(rho, e), rho, e)
     }
     fn temperature(&self, rho: f64, e: f64) -> Result<Option<f64>, MaterialError> {
         self.pressure(rho, e)?;
-        Ok(Some(e / self.cv))
+        Ok(Some(e / self.gas.cv()))
     }
 }
 
@@ -318,10 +317,15 @@ mod tests {
 
     #[test]
     fn sound_speeds_match_closed_forms() {
-        let g = IdealGasEos { gamma: 1.4, cv: 717.6, rho_ref: 1.2 };
+        let gas = IdealGas::new(1.4, 287.04).unwrap();
+        let g = IdealGasEos { gas, rho_ref: 1.2 };
         let (rho, e) = (1.2, 2.5e5);
         let p = 0.4 * rho * e;
         assert!((g.sound_speed(rho, e).unwrap() - (1.4 * p / rho).sqrt()).abs() < 1e-9);
+        // One ideal gas: the EOS gives the Euler gas's pressure and temperature.
+        assert_eq!(g.pressure(rho, e).unwrap(), gas.pressure(rho, e));
+        assert_eq!(g.temperature(rho, e).unwrap().unwrap(), e / gas.cv());
+        assert!((gas.temperature(rho, p).unwrap() - e / gas.cv()).abs() < 1e-12 * e / gas.cv());
         // Mie-Grüneisen at the reference state: c = c0.
         let cu =
             MieGruneisen { name: "Cu".into(), rho0: 8930.0, c0: 3940.0, s: 1.489, gamma0: 2.02, cv: 383.0, t0: 298.0 };

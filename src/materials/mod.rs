@@ -9,12 +9,16 @@
 //!   Johnson–Cook damage), [`JohnsonHolmquist2`] (JH-2, with damage and bulking).
 //! * [`update_material_point`]: hypoelastic Jaumann-rate stress update with
 //!   radial return, damage, plastic-work heating and pressure.
+//! * [`AnyEos`], [`AnyStrength`], [`Material`]: enum dispatch over the
+//!   models, so a mixed cell holds a list of materials of any kind; a
+//!   [`Material`] is built from any card (`Material::from(ofhc_copper())`).
 //! * [`cards`]: the five materials of the aerosol-deposition study with the
 //!   source and provenance of every parameter.
 //!
 //! Units are SI: Pa, K, kg/m³, J/kg, s. Stresses are positive in tension,
 //! pressure positive in compression ($\sigma = -p\,I + s$).
 
+mod any;
 pub mod cards;
 mod eos;
 pub mod hugoniot;
@@ -22,6 +26,7 @@ mod point_update;
 mod strength;
 mod validate;
 
+pub use any::{AnyEos, AnyStrength, Material};
 pub use eos::{EquationOfState, IdealGasEos, Jh2Polynomial, MieGruneisen, StiffenedGas};
 pub use point_update::{
     MAX_STRAIN_INCREMENT, MaterialPoint, PointUpdateInfo, ThermalProperties, update_material_point,
