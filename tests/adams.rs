@@ -7,7 +7,7 @@ use kinspray::ode::{
     AbmMode, AbmOutcome, AbmParams, AdamsBashforthMoulton, AdamsBatch, BatchOutcome, BatchSystem, EventAction,
     EventFunction, ExponentialRk2, FnSystem, OdeError, RelaxationSystem, StepControl, StiffnessPolicy,
 };
-use kinspray::verify::studies::{TestProblem, adams_convergence, adams_stepping_stability, adams_steps};
+use kinspray_verification::drivers::{TestProblem, adams_convergence, adams_stepping_stability, adams_steps};
 
 const MODES: [AbmMode; 4] = [AbmMode::Explicit, AbmMode::Pec, AbmMode::Pece, AbmMode::Iterated(2)];
 
@@ -108,7 +108,8 @@ fn dense_output_has_the_method_order() {
     let hs = [0.01, 0.005, 0.0025];
     for &h in &hs {
         let mut y = prob.exact(0.0);
-        let mut abm = AdamsBashforthMoulton::new(4, kinspray::verify::studies::fixed(4, AbmMode::Pece, h)).unwrap();
+        let mut abm =
+            AdamsBashforthMoulton::new(4, kinspray_verification::drivers::fixed(4, AbmMode::Pece, h)).unwrap();
         abm.integrate(&mut FnSystem(|t, y: &[f64], dy: &mut [f64]| prob.rhs(t, y, dy)), 0.0, &mut y, 1.0, None)
             .unwrap();
         let mut out = vec![0.0; 4];

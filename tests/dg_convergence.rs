@@ -5,8 +5,8 @@
 //! resolutions; L1 likewise; L∞ ≥ N + 1 − 0.5. The coarsest resolution per
 //! degree is the first in the asymptotic range (degree 1 needs finer meshes).
 
-use kinspray::verify::studies::{MeshSpec, ScalarCase, scalar_convergence};
 use kinspray::verify::{ConvergenceResult, check_pinned};
+use kinspray_verification::drivers::{MeshSpec, ScalarCase, scalar_convergence};
 use std::path::PathBuf;
 
 fn assert_orders(all: &mut Vec<ConvergenceResult>, results: Vec<ConvergenceResult>) {

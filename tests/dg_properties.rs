@@ -6,7 +6,7 @@ use kinspray::equations::{Burgers, ConservationLaw, LinearAdvection};
 use kinspray::mesh::{CartesianMesh, MeshGeometry, UnstructuredMesh, read_gmsh};
 use kinspray::ode::{FnSystem, LowStorageRk};
 use kinspray::riemann::{BurgersEntropyConservative, NumericalFlux, Rusanov, Upwind};
-use kinspray::verify::studies::free_stream_residual;
+use kinspray_verification::drivers::free_stream_residual;
 use num_dual::Dual64;
 use std::path::PathBuf;
 

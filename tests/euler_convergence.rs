@@ -8,8 +8,8 @@
 //! Cartesian meshes (≥ N − 0.2 on perturbed ones).
 
 use kinspray::mesh::{CartesianMesh, UnstructuredMesh, read_gmsh};
-use kinspray::verify::studies::{EulerCase, EulerForm, MeshSpec, euler_convergence, euler_free_stream_residual};
 use kinspray::verify::{ConvergenceResult, check_pinned};
+use kinspray_verification::drivers::{EulerCase, EulerForm, MeshSpec, euler_convergence, euler_free_stream_residual};
 use std::path::PathBuf;
 
 fn assert_orders(all: &mut Vec<ConvergenceResult>, results: Vec<ConvergenceResult>) {

@@ -2,7 +2,7 @@
 //! the low-storage execution path, hooks and error reporting.
 
 use kinspray::ode::{AdaptiveParams, ButcherTableau, ExplicitRungeKutta, FnSystem, LowStorageRk, OdeError, OdeSystem};
-use kinspray::verify::studies::{RkMethod, TestProblem, default_steps, rk_convergence, rk_stability_interval};
+use kinspray_verification::drivers::{RkMethod, TestProblem, default_steps, rk_convergence, rk_stability_interval};
 
 #[test]
 fn every_method_reaches_its_order_on_scalar_and_system_problems() {

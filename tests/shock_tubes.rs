@@ -4,7 +4,7 @@
 //! required L1 orders, and Roe's known failure on the 123 problem reported as
 //! an error naming time, cell and state.
 
-use kinspray::verify::studies::{TubeFlux, run_shock_tube, shock_tube_cases, shock_tube_study};
+use kinspray_verification::drivers::{TubeFlux, run_shock_tube, shock_tube_cases, shock_tube_study};
 
 #[test]
 fn positive_fluxes_converge_on_every_case() {

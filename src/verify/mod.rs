@@ -9,11 +9,11 @@
 //! equation's own flux function*, so a wrong flux cannot hide behind a
 //! matching wrong source.
 
+pub mod cases;
 mod convergence;
 mod exact;
 mod mms;
 pub mod reference;
-pub mod studies;
 
 pub use convergence::{ConvergenceResult, least_squares_order, pairwise_orders};
 pub use exact::{AdvectedSine, ExactSolution, ProductSine};

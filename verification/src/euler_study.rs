@@ -2,7 +2,7 @@
 //! Riemann solution) and the smooth DG studies.
 
 use crate::studies::{ExtraPlot, StudyOutput};
-use kinspray::verify::studies::{KNOWN_FAILURES, TubeFlux, shock_tube_cases, shock_tube_study};
+use kinspray_verification::drivers::{KNOWN_FAILURES, TubeFlux, shock_tube_cases, shock_tube_study};
 use serde_json::json;
 use std::fmt::Write;
 
@@ -88,7 +88,7 @@ in the near-vacuum state). A run stops at the first inadmissible state with the 
 
 use crate::studies::Job;
 use kinspray::mesh::{CartesianMesh, UnstructuredMesh, read_gmsh};
-use kinspray::verify::studies::{
+use kinspray_verification::drivers::{
     EulerCase, EulerForm, EulerRk, MeshSpec, VortexFlux, euler_convergence, euler_free_stream_residual,
     fastest_per_error, vortex_work_point,
 };
@@ -97,7 +97,7 @@ use std::path::PathBuf;
 fn euler_job<const D: usize, const NV: usize>(case: EulerCase, form: EulerForm, p: usize, mesh: MeshSpec) -> Job
 where
     kinspray::equations::Euler<D>: kinspray::equations::ConservationLaw<D, NV>,
-    kinspray::verify::studies::PeriodicEulerMms: kinspray::verify::ExactSolution<D, NV>,
+    kinspray_verification::drivers::PeriodicEulerMms: kinspray::verify::ExactSolution<D, NV>,
 {
     Box::new(move || euler_convergence::<D, NV>(case, form, p, &mesh).map_err(|e| e.to_string()))
 }

@@ -75,7 +75,7 @@ pub fn convergence_plot(path: &Path, title: &str, x_label: &str, series: &[&Conv
 }
 
 /// Error against right-hand-side evaluations, one series per method.
-pub fn work_precision_plot(path: &Path, points: &[kinspray::verify::studies::WorkPoint]) -> Result<(), String> {
+pub fn work_precision_plot(path: &Path, points: &[kinspray_verification::drivers::WorkPoint]) -> Result<(), String> {
     let err = |e: &dyn std::fmt::Display| format!("plot {}: {e}", path.display());
     let mut methods: Vec<&str> = points.iter().map(|p| p.method.as_str()).collect();
     methods.sort();

@@ -1,12 +1,12 @@
 //! The registry of studies. Each study is a list of jobs; a job returns one
 //! or more convergence series. The jobs call the same drivers
-//! (`kinspray::verify::studies`) as the test suite.
+//! (`kinspray_verification::drivers`) as the test suite.
 
 use indicatif::{ProgressBar, ProgressStyle};
 use kinspray::ode::AbmMode;
 use kinspray::ode::stability::{AdamsScheme, adams_real_stability_interval};
 use kinspray::verify::ConvergenceResult;
-use kinspray::verify::studies::{
+use kinspray_verification::drivers::{
     DragRelaxation, MeshSpec, RkMethod, ScalarCase, TestProblem, adams_convergence, adams_stepping_stability,
     adams_steps, cheapest_per_error, default_steps, ode_work_precision, rk_convergence, rk_stability_interval,
     scalar_convergence,
@@ -39,7 +39,7 @@ pub struct StudyOutput {
 /// A plot that is not a convergence plot.
 pub enum ExtraPlot {
     /// Error against RHS evaluations per method (file stem suffix, points).
-    WorkPrecision(String, Vec<kinspray::verify::studies::WorkPoint>),
+    WorkPrecision(String, Vec<kinspray_verification::drivers::WorkPoint>),
     /// Stability regions of Adams methods in the complex plane.
     AdamsStability,
     /// Named line series on linear axes.

@@ -28,98 +28,15 @@
 
 use super::MeshSpec;
 use super::dg_scalar::{integrate_ck45, reduced_dt};
-use crate::dg::{BoundaryConditions, Dg, DgError, DgParams, Dirichlet, FluxDifferencing, VolumeIntegral, WeakForm};
-use crate::equations::{ConservationLaw, Euler, Primitive};
-use crate::gas::IdealGas;
-use crate::mesh::UnstructuredMesh;
-use crate::ode::LowStorageRk;
-use crate::real::Real;
-use crate::riemann::{Hllc, NumericalFlux, Ranocha};
-use crate::verify::{ConvergenceResult, ExactSolution, ManufacturedSource};
-use std::f64::consts::PI;
-
-/// The isentropic vortex.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct IsentropicVortex {
-    /// The Euler equations (their $\gamma$).
-    pub law: Euler<2>,
-    /// Free-stream density.
-    pub rho_inf: f64,
-    /// Free-stream velocity.
-    pub v_inf: [f64; 2],
-    /// Free-stream pressure.
-    pub p_inf: f64,
-    /// Vortex strength $\varepsilon$.
-    pub strength: f64,
-    /// Initial centre.
-    pub centre: [f64; 2],
-}
-
-impl IsentropicVortex {
-    /// The Trixi.jl / Shu setup in air's $\gamma$ (values read as SI).
-    pub fn standard() -> Self {
-        Self {
-            law: Euler::new(IdealGas::AIR),
-            rho_inf: 1.0,
-            v_inf: [1.0, 1.0],
-            p_inf: 25.0,
-            strength: 5.0,
-            centre: [0.0, 0.0],
-        }
-    }
-}
-
-impl ExactSolution<2, 4> for IsentropicVortex {
-    fn eval<T: Real>(&self, x: &[T; 2], t: T) -> [T; 4] {
-        let g = self.law.gamma();
-        let r: [T; 2] = std::array::from_fn(|d| x[d] - T::c(self.centre[d]) - T::c(self.v_inf[d]) * t);
-        let r2 = r[0] * r[0] + r[1] * r[1];
-        let du = T::c(self.strength / (2.0 * PI)) * (T::c(0.5) * (T::one() - r2)).exp();
-        let theta_inf = self.p_inf / self.rho_inf;
-        let theta = T::c(theta_inf)
-            - T::c((g - 1.0) * self.strength * self.strength / (8.0 * g * PI * PI)) * (T::one() - r2).exp();
-        let rho = T::c(self.rho_inf) * (theta / T::c(theta_inf)).powf(1.0 / (g - 1.0));
-        let w = Primitive {
-            density: rho,
-            velocity: [T::c(self.v_inf[0]) - r[1] * du, T::c(self.v_inf[1]) + r[0] * du],
-            pressure: rho * theta,
-        };
-        self.law.conservative(&w)
-    }
-}
-
-/// The periodic manufactured solution $\rho = \rho v_d = 2 + 0.1\sin(\pi(\sum x - t))$, $\rho E = \rho^2$.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PeriodicEulerMms;
-
-impl<const D: usize, const NV: usize> ExactSolution<D, NV> for PeriodicEulerMms {
-    fn eval<T: Real>(&self, x: &[T; D], t: T) -> [T; NV] {
-        let s = x.iter().fold(-t, |a, &b| a + b);
-        let rho = T::c(2.0) + T::c(0.1) * (T::c(PI) * s).sin();
-        std::array::from_fn(|k| if k == NV - 1 { rho * rho } else { rho })
-    }
-}
-
-/// The dimensional supersonic manufactured solution (Roy et al. 2004 form).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SupersonicMms {
-    /// The Euler equations.
-    pub law: Euler<2>,
-}
-
-impl ExactSolution<2, 4> for SupersonicMms {
-    fn eval<T: Real>(&self, x: &[T; 2], _t: T) -> [T; 4] {
-        let f = |c: [f64; 3], ax: f64, ay: f64| {
-            T::c(c[0]) + T::c(c[1]) * (T::c(ax * PI) * x[0]).sin() + T::c(c[2]) * (T::c(ay * PI) * x[1]).cos()
-        };
-        let w = Primitive {
-            density: f([1.0, 0.15, -0.1], 1.0, 0.5),
-            velocity: [f([800.0, 50.0, -30.0], 1.5, 0.6), f([800.0, -75.0, 40.0], 0.5, 2.0 / 3.0)],
-            pressure: f([1e5, 0.2e5, 0.5e5], 2.0, 1.0),
-        };
-        self.law.conservative(&w)
-    }
-}
+use kinspray::dg::{BoundaryConditions, Dg, DgError, DgParams, Dirichlet, FluxDifferencing, VolumeIntegral, WeakForm};
+use kinspray::equations::{ConservationLaw, Euler, Primitive};
+use kinspray::gas::IdealGas;
+use kinspray::mesh::UnstructuredMesh;
+use kinspray::ode::LowStorageRk;
+use kinspray::real::Real;
+use kinspray::riemann::{Hllc, NumericalFlux, Ranocha};
+use kinspray::verify::cases::{IsentropicVortex, PeriodicEulerMms, SupersonicMms};
+use kinspray::verify::{ConvergenceResult, ExactSolution, ManufacturedSource};
 
 /// Which smooth Euler case.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -419,9 +336,9 @@ pub struct EulerWorkPoint {
 /// `cells`² elements, Courant number 0.5) and measures error and wall time;
 /// `None` if the run is unstable.
 pub fn vortex_work_point(degree: usize, cells: usize, rk: EulerRk, flux: VortexFlux) -> Option<EulerWorkPoint> {
-    use crate::mesh::CartesianMesh;
-    use crate::ode::{ButcherTableau, ExplicitRungeKutta};
-    use crate::riemann::{Roe, Rusanov};
+    use kinspray::mesh::CartesianMesh;
+    use kinspray::ode::{ButcherTableau, ExplicitRungeKutta};
+    use kinspray::riemann::{Roe, Rusanov};
     let mesh = CartesianMesh::<2>::cube(-10.0, 10.0, cells, true).build().ok()?;
     let sol = IsentropicVortex::standard();
     let law = sol.law;

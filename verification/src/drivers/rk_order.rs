@@ -1,8 +1,11 @@
 //! Observed order and stability intervals of the explicit Runge–Kutta methods.
 
-use crate::ode::stability::{real_stability_interval, tableau_real_stability_interval};
-use crate::ode::{ButcherTableau, ExplicitRungeKutta, FnSystem, IntegrationStats, LowStorageRk, OdeError, OdeSystem};
-use crate::verify::ConvergenceResult;
+use kinspray::ode::stability::{real_stability_interval, tableau_real_stability_interval};
+use kinspray::ode::{
+    ButcherTableau, ExplicitRungeKutta, FnSystem, IntegrationStats, LowStorageRk, OdeError, OdeSystem,
+};
+use kinspray::verify::ConvergenceResult;
+use kinspray::verify::cases::TestProblem;
 
 /// The explicit Runge–Kutta methods of the library.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -76,77 +79,6 @@ impl RkMethod {
                 LowStorageRk::carpenter_kennedy_rk45(y.len()).integrate(sys, y, t0, t1, dt, None)
             }
             m => ExplicitRungeKutta::new(m.tableau(), y.len()).integrate(sys, y, t0, t1, dt, None),
-        }
-    }
-}
-
-/// ODE test problems with exact solutions.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum TestProblem {
-    /// $y' = y \cos t$, $y(0) = 1$: $y = e^{\sin t}$, on $[0, 2]$.
-    ExpSin,
-    /// The Kepler two-body problem $\ddot{\mathbf q} = -\mathbf q/|\mathbf q|^3$
-    /// with eccentricity `e`, from pericentre, over one period $2\pi$; exact
-    /// solution from Kepler's equation $E - e\sin E = t$ solved by Newton.
-    Kepler(f64),
-    /// Prothero–Robinson, $y' = \lambda (y - \sin t) + \cos t$, $y(0) = 0$:
-    /// relaxation at rate $-\lambda$ (1/s) towards a moving target; $y = \sin t$
-    /// on $[0, 2]$ (Prothero & Robinson, Math. Comp. 28 (1974) 145–162).
-    ProtheroRobinson(f64),
-}
-
-impl TestProblem {
-    /// Name for reports.
-    pub fn name(&self) -> String {
-        match self {
-            TestProblem::ExpSin => "y'=y cos t".into(),
-            TestProblem::Kepler(e) => format!("Kepler e={e}"),
-            TestProblem::ProtheroRobinson(l) => format!("Prothero-Robinson lambda={l}"),
-        }
-    }
-
-    /// Time interval.
-    pub fn interval(&self) -> (f64, f64) {
-        match self {
-            TestProblem::ExpSin | TestProblem::ProtheroRobinson(_) => (0.0, 2.0),
-            TestProblem::Kepler(_) => (0.0, 2.0 * std::f64::consts::PI),
-        }
-    }
-
-    /// The exact solution at `t`.
-    pub fn exact(&self, t: f64) -> Vec<f64> {
-        match *self {
-            TestProblem::ExpSin => vec![t.sin().exp()],
-            TestProblem::ProtheroRobinson(_) => vec![t.sin()],
-            TestProblem::Kepler(e) => {
-                let mut ea = t;
-                for _ in 0..50 {
-                    let d = (ea - e * ea.sin() - t) / (1.0 - e * ea.cos());
-                    ea -= d;
-                    if d.abs() < 1e-16 {
-                        break;
-                    }
-                }
-                let (s, c) = ea.sin_cos();
-                let r = 1.0 - e * c;
-                let b = (1.0 - e * e).sqrt();
-                vec![c - e, b * s, -s / r, b * c / r]
-            }
-        }
-    }
-
-    /// Right-hand side.
-    pub fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
-        match self {
-            TestProblem::ExpSin => dy[0] = y[0] * t.cos(),
-            TestProblem::ProtheroRobinson(l) => dy[0] = l * (y[0] - t.sin()) + t.cos(),
-            TestProblem::Kepler(_) => {
-                let r3 = (y[0] * y[0] + y[1] * y[1]).powf(1.5);
-                dy[0] = y[2];
-                dy[1] = y[3];
-                dy[2] = -y[0] / r3;
-                dy[3] = -y[1] / r3;
-            }
         }
     }
 }

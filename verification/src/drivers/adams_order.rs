@@ -1,9 +1,9 @@
 //! Observed order and stability of the Adams–Bashforth–Moulton integrator.
 
-use super::TestProblem;
-use crate::ode::stability::{AdamsScheme, adams_real_stability_interval};
-use crate::ode::{AbmMode, AbmParams, AdamsBashforthMoulton, FnSystem, OdeError, StepControl, StiffnessPolicy};
-use crate::verify::ConvergenceResult;
+use kinspray::ode::stability::{AdamsScheme, adams_real_stability_interval};
+use kinspray::ode::{AbmMode, AbmParams, AdamsBashforthMoulton, FnSystem, OdeError, StepControl, StiffnessPolicy};
+use kinspray::verify::ConvergenceResult;
+use kinspray::verify::cases::TestProblem;
 
 /// Fixed-step parameters.
 pub fn fixed(order: usize, mode: AbmMode, h: f64) -> AbmParams {

@@ -7,71 +7,13 @@
 //! tolerances; the report lists error, right-hand-side evaluations and wall
 //! time, the speed/accuracy trade a user chooses from.
 
-use crate::ode::{
+use kinspray::ode::{
     AbmMode, AbmParams, AdamsBashforthMoulton, AdaptiveParams, ButcherTableau, ExplicitRungeKutta, ExponentialRk2,
-    FnSystem, RelaxationSystem, StepControl, StiffnessPolicy,
+    FnSystem, StepControl, StiffnessPolicy,
 };
+use kinspray::verify::cases::DragRelaxation;
 use serde::Serialize;
 use std::time::Instant;
-
-/// The drag-relaxation problem (SI: m, s).
-#[derive(Clone, Copy, Debug)]
-pub struct DragRelaxation {
-    /// Gas speed scale $U$ (m/s).
-    pub speed: f64,
-    /// Flow wavelength $L$ (m).
-    pub wavelength: f64,
-    /// Particle relaxation time $\tau$ (s).
-    pub tau: f64,
-    /// End time $T$ (s).
-    pub t_end: f64,
-}
-
-impl Default for DragRelaxation {
-    fn default() -> Self {
-        // A 1 µm alumina particle in a 300 m/s jet has tau ~ 1e-5 s; over a
-        // 1 mm flow feature the transit takes a few microseconds.
-        Self { speed: 300.0, wavelength: 1e-3, tau: 2e-6, t_end: 2e-5 }
-    }
-}
-
-impl DragRelaxation {
-    fn gas(&self, x: f64) -> f64 {
-        self.speed * (1.0 + 0.5 * (2.0 * std::f64::consts::PI * x / self.wavelength).sin())
-    }
-    /// Right-hand side.
-    pub fn rhs(&self, y: &[f64], dy: &mut [f64]) {
-        dy[0] = y[1];
-        dy[1] = (self.gas(y[0]) - y[1]) / self.tau;
-    }
-    /// Reference solution at `t_end`.
-    pub fn reference(&self) -> [f64; 2] {
-        let mut y = [0.0, 0.0];
-        let mut rk = ExplicitRungeKutta::new(ButcherTableau::dormand_prince54(), 2);
-        let p = AdaptiveParams { atol: 1e-14, rtol: 1e-14, ..Default::default() };
-        rk.integrate_adaptive(
-            &mut FnSystem(|_t, y: &[f64], dy: &mut [f64]| self.rhs(y, dy)),
-            &mut y,
-            0.0,
-            self.t_end,
-            &p,
-            None,
-        )
-        .expect("reference integration");
-        y
-    }
-}
-
-impl RelaxationSystem for DragRelaxation {
-    type Error = std::convert::Infallible;
-    fn split(&mut self, _t: f64, y: &[f64], k: &mut [f64], n: &mut [f64]) -> Result<(), Self::Error> {
-        k[0] = 0.0;
-        n[0] = y[1];
-        k[1] = 1.0 / self.tau;
-        n[1] = self.gas(y[0]) / self.tau;
-        Ok(())
-    }
-}
 
 /// One point of a work–precision curve.
 #[derive(Clone, Debug, Serialize)]

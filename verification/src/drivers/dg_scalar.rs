@@ -1,12 +1,12 @@
 //! DGSEM convergence for scalar laws: linear advection (exact solution) and
 //! Burgers' equation (manufactured solution with AD source terms).
 
-use crate::dg::{BoundaryConditions, Dg, DgError, DgParams, Dirichlet, FluxDifferencing, VolumeIntegral, WeakForm};
-use crate::equations::{Burgers, ConservationLaw, LinearAdvection};
-use crate::mesh::{CartesianMesh, UnstructuredMesh, read_gmsh};
-use crate::ode::LowStorageRk;
-use crate::riemann::{BurgersEntropyConservative, NumericalFlux, Rusanov, Upwind};
-use crate::verify::{AdvectedSine, ConvergenceResult, ExactSolution, ManufacturedSource, ProductSine};
+use kinspray::dg::{BoundaryConditions, Dg, DgError, DgParams, Dirichlet, FluxDifferencing, VolumeIntegral, WeakForm};
+use kinspray::equations::{Burgers, ConservationLaw, LinearAdvection};
+use kinspray::mesh::{CartesianMesh, UnstructuredMesh, read_gmsh};
+use kinspray::ode::LowStorageRk;
+use kinspray::riemann::{BurgersEntropyConservative, NumericalFlux, Rusanov, Upwind};
+use kinspray::verify::{AdvectedSine, ConvergenceResult, ExactSolution, ManufacturedSource, ProductSine};
 use std::f64::consts::PI;
 use std::path::PathBuf;
 
@@ -260,7 +260,7 @@ where
     let mut y: Vec<f64> = u0.as_flattened().to_vec();
     let mut rk = LowStorageRk::carpenter_kennedy_rk45(y.len());
     rk.integrate(dg, &mut y, 0.0, t_end, dt, None).map_err(|e| match e {
-        crate::ode::OdeError::Rhs { source, .. } => match source.downcast::<DgError>() {
+        kinspray::ode::OdeError::Rhs { source, .. } => match source.downcast::<DgError>() {
             Ok(d) => *d,
             Err(other) => DgError::InvalidParameter { field: "time integration", reason: other.to_string() },
         },

@@ -1,0 +1,28 @@
+//! Study drivers shared by the test suite (fast subsets) and the
+//! `kinspray-verify` binary (full studies): one code path, so a reported
+//! order is the order that the tests assert. The reference problems they
+//! run are in the library ([`kinspray::verify::cases`]).
+
+mod adams_order;
+mod dg_scalar;
+mod euler_smooth;
+mod rk_order;
+mod shock_tubes;
+mod work_precision;
+
+pub use adams_order::{adams_convergence, adams_stepping_stability, adams_steps, fixed};
+pub use dg_scalar::{MeshSpec, ScalarCase, free_stream_residual, scalar_convergence};
+pub use euler_smooth::{
+    EulerCase, EulerForm, EulerRk, EulerWorkPoint, VortexFlux, euler_convergence, euler_free_stream_residual,
+    fastest_per_error, vortex_work_point,
+};
+pub use rk_order::{RkMethod, default_steps, rk_convergence, rk_stability_interval};
+pub use shock_tubes::{
+    KNOWN_FAILURES, ShockTubeRun, ShockTubeStudy, TubeFlux, run_shock_tube, shock_tube_required_order, shock_tube_study,
+};
+pub use work_precision::{WorkPoint, cheapest_per_error, ode_work_precision};
+
+// The reference problems, re-exported for the drivers' callers.
+pub use kinspray::verify::cases::{
+    DragRelaxation, IsentropicVortex, PeriodicEulerMms, ShockTube, SupersonicMms, TestProblem, shock_tube_cases,
+};
