@@ -7,24 +7,7 @@ use kinspray::ode::{
     AbmMode, AbmOutcome, AbmParams, AdamsBashforthMoulton, AdamsBatch, BatchOutcome, BatchSystem, EventAction,
     EventFunction, ExponentialRk2, FnSystem, OdeError, RelaxationSystem, StepControl, StiffnessPolicy,
 };
-use kinspray_verification::drivers::{TestProblem, adams_convergence, adams_stepping_stability, adams_steps};
-
-const MODES: [AbmMode; 4] = [AbmMode::Explicit, AbmMode::Pec, AbmMode::Pece, AbmMode::Iterated(2)];
-
-#[test]
-fn every_order_and_mode_converges_at_its_order() {
-    let mut all = Vec::new();
-    for k in 1..=5 {
-        for mode in MODES {
-            for prob in [TestProblem::Kepler(0.3), TestProblem::ProtheroRobinson(-1.0), TestProblem::ExpSin] {
-                let r = adams_convergence(k, mode, prob, &adams_steps(k, mode, prob)).unwrap();
-                assert!(r.passes(), "{}", r.markdown());
-                all.push(r);
-            }
-        }
-    }
-    pin("every_order_and_mode_converges_at_its_order", &all);
-}
+use kinspray_verification::drivers::{TestProblem, adams_stepping_stability};
 
 #[test]
 fn stability_intervals_match_published_values() {
@@ -334,11 +317,4 @@ fn rejected_and_directional_crossings_are_passed_over() {
         }
         other => panic!("expected a hit, got {other:?}"),
     }
-}
-
-/// Compares the test's errors with the pinned ones in
-/// `tests/data/reference-errors/adams.json` (`kinspray::verify::reference`).
-fn pin(test: &str, all: &[kinspray::verify::ConvergenceResult]) {
-    let file = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/reference-errors/adams.json");
-    kinspray::verify::check_pinned(&file, test, all).unwrap_or_else(|e| panic!("{e}"));
 }

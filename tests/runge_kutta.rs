@@ -2,20 +2,7 @@
 //! the low-storage execution path, hooks and error reporting.
 
 use kinspray::ode::{AdaptiveParams, ButcherTableau, ExplicitRungeKutta, FnSystem, LowStorageRk, OdeError, OdeSystem};
-use kinspray_verification::drivers::{RkMethod, TestProblem, default_steps, rk_convergence, rk_stability_interval};
-
-#[test]
-fn every_method_reaches_its_order_on_scalar_and_system_problems() {
-    let mut all = Vec::new();
-    for m in RkMethod::ALL {
-        for prob in [TestProblem::ExpSin, TestProblem::Kepler(0.5)] {
-            let r = rk_convergence(m, prob, &default_steps(m, prob)).unwrap();
-            assert!(r.passes(), "{}", r.markdown());
-            all.push(r);
-        }
-    }
-    pin("every_method_reaches_its_order_on_scalar_and_system_problems", &all);
-}
+use kinspray_verification::drivers::{RkMethod, TestProblem, rk_stability_interval};
 
 #[test]
 fn stability_intervals_match_published_values() {
@@ -157,12 +144,4 @@ fn failures_are_errors_with_time_not_panics() {
     // Adaptive without an embedded pair is refused.
     let err = rk.integrate_adaptive(&mut sys, &mut [1.0], 0.0, 1.0, &AdaptiveParams::default(), None).unwrap_err();
     assert!(matches!(err, OdeError::InvalidParameter { field: "tableau", .. }));
-}
-
-/// Compares the test's errors with the pinned ones in
-/// `tests/data/reference-errors/runge_kutta.json` (`kinspray::verify::reference`).
-fn pin(test: &str, all: &[kinspray::verify::ConvergenceResult]) {
-    let file =
-        std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/reference-errors/runge_kutta.json");
-    kinspray::verify::check_pinned(&file, test, all).unwrap_or_else(|e| panic!("{e}"));
 }

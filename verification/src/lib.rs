@@ -7,3 +7,5 @@
 //! [`kinspray::verify`].
 
 pub mod drivers;
+pub mod studies;
+pub mod study;

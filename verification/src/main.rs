@@ -9,13 +9,11 @@
 //!
 //! `--quick` runs the fast subsets that the test suite asserts.
 
-mod drag_study;
-mod euler_study;
-mod materials_study;
-mod particles_study;
 mod plot;
 mod report;
-mod studies;
+
+use kinspray_verification::studies;
+use kinspray_verification::study::Tier;
 
 use clap::{Parser, Subcommand};
 use std::io::Write;
@@ -64,18 +62,18 @@ fn main() -> ExitCode {
         Command::List => {
             let mut stdout = std::io::stdout().lock();
             for s in studies::all() {
-                if writeln!(stdout, "{:<18} {}", s.name, s.description).is_err() {
+                if writeln!(stdout, "{:<18} {}", s.name(), s.description()).is_err() {
                     break;
                 }
             }
             Ok(true)
         }
-        Command::Run { study, json, quick } => match studies::all().into_iter().find(|s| s.name == study) {
+        Command::Run { study, json, quick } => match studies::find(&study) {
             None => Err(format!(
                 "unknown study `{study}`; studies: {}",
-                studies::all().iter().map(|s| s.name).collect::<Vec<_>>().join(", ")
+                studies::all().iter().map(|s| s.name()).collect::<Vec<_>>().join(", ")
             )),
-            Some(s) => studies::run(&s, quick).map(|out| {
+            Some(s) => s.run(if quick { Tier::Quick } else { Tier::Full }).map(|out| {
                 // A closed pipe (`| head`) ends the output quietly instead of panicking.
                 let mut stdout = std::io::stdout().lock();
                 let _ = if json {
@@ -85,13 +83,13 @@ fn main() -> ExitCode {
                         .chain(out.json_rows.iter().map(|r| r.to_string()))
                         .try_for_each(|line| writeln!(stdout, "{line}"))
                 } else {
-                    writeln!(stdout, "{}", report::study_markdown(&s, &out, None))
+                    writeln!(stdout, "{}", report::study_markdown(s.as_ref(), &out, None))
                 };
                 out.results.iter().all(|r| r.passes())
             }),
         },
         Command::Report { out, quick, only } => {
-            if let Some(bad) = only.iter().find(|n| studies::all().iter().all(|s| s.name != n.as_str())) {
+            if let Some(bad) = only.iter().find(|n| studies::find(n).is_none()) {
                 Err(format!("unknown study `{bad}` (see `kinspray-verify list`)"))
             } else {
                 report::write_all(&out, quick, &only)

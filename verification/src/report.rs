@@ -1,8 +1,9 @@
 //! Markdown reports in `docs/verification/`, one page per study plus an index.
 
 use crate::plot::convergence_plot;
-use crate::studies::{self, Study, StudyOutput};
 use kinspray::verify::ConvergenceResult;
+use kinspray_verification::studies;
+use kinspray_verification::study::{ExtraPlot, Study, StudyOutput, Tier};
 use std::collections::BTreeMap;
 use std::fmt::Write;
 use std::path::Path;
@@ -22,8 +23,8 @@ fn groups<'a>(
 }
 
 /// The report page of one study. With `plots`, SVG plots are written there and linked.
-pub fn study_markdown(study: &Study, out: &StudyOutput, plots: Option<&Path>) -> String {
-    let mut s = format!("# Verification: `{}`\n\n{}\n\n", study.name, study.intro);
+pub fn study_markdown(study: &dyn Study, out: &StudyOutput, plots: Option<&Path>) -> String {
+    let mut s = format!("# Verification: `{}`\n\n{}\n\n", study.name(), study.intro());
     let pass = out.results.iter().filter(|r| r.passes()).count();
     if !out.results.is_empty() {
         let _ = writeln!(s, "**{pass} of {} series reach their required order.**\n", out.results.len());
@@ -54,7 +55,7 @@ pub fn study_markdown(study: &Study, out: &StudyOutput, plots: Option<&Path>) ->
         let title = if dim > 0 { format!("{case}, {dim}-D, {mesh}") } else { case.clone() };
         let _ = writeln!(s, "## {title}\n");
         if let Some(dir) = plots {
-            let file = format!("{}-{}.svg", study.name, slug(&title));
+            let file = format!("{}-{}.svg", study.name(), slug(&title));
             let x_label = if dim > 0 { "h (m)" } else { "time step (s)" };
             match convergence_plot(&dir.join(&file), &title, x_label, &series) {
                 Ok(()) => {
@@ -78,14 +79,14 @@ pub fn study_markdown(study: &Study, out: &StudyOutput, plots: Option<&Path>) ->
     if let Some(dir) = plots {
         for p in &out.plots {
             let r = match p {
-                crate::studies::ExtraPlot::WorkPrecision(stem, pts) => {
-                    crate::plot::work_precision_plot(&dir.join(format!("{}-{stem}.svg", study.name)), pts)
+                ExtraPlot::WorkPrecision(stem, pts) => {
+                    crate::plot::work_precision_plot(&dir.join(format!("{}-{stem}.svg", study.name())), pts)
                 }
-                crate::studies::ExtraPlot::Lines { stem, title, x, y, series } => {
-                    crate::plot::line_plot(&dir.join(format!("{}-{stem}.svg", study.name)), title, x, y, series)
+                ExtraPlot::Lines { stem, title, x, y, series } => {
+                    crate::plot::line_plot(&dir.join(format!("{}-{stem}.svg", study.name())), title, x, y, series)
                 }
-                crate::studies::ExtraPlot::AdamsStability => {
-                    crate::plot::adams_stability_plot(&dir.join(format!("{}-stability-regions.svg", study.name)))
+                ExtraPlot::AdamsStability => {
+                    crate::plot::adams_stability_plot(&dir.join(format!("{}-stability-regions.svg", study.name())))
                 }
             };
             if let Err(e) = r {
@@ -121,22 +122,27 @@ pub fn write_all(dir: &Path, quick: bool, only: &[String]) -> Result<bool, Strin
     let mut all_pass = true;
     let previous = std::fs::read_to_string(dir.join("README.md")).unwrap_or_default();
     for study in studies::all() {
-        if !only.is_empty() && !only.iter().any(|n| n == study.name) {
-            let prefix = format!("| [{0}]({0}.md) |", study.name);
+        if !only.is_empty() && !only.iter().any(|n| n == study.name()) {
+            let prefix = format!("| [{0}]({0}.md) |", study.name());
             if let Some(line) = previous.lines().find(|l| l.starts_with(&prefix)) {
                 let _ = writeln!(index, "{line}");
             }
             continue;
         }
         let started = std::time::Instant::now();
-        let out = studies::run(&study, quick)?;
-        let page = study_markdown(&study, &out, Some(dir));
-        let file = dir.join(format!("{}.md", study.name));
+        let out = study.run(if quick { Tier::Quick } else { Tier::Full })?;
+        let page = study_markdown(study.as_ref(), &out, Some(dir));
+        let file = dir.join(format!("{}.md", study.name()));
         std::fs::write(&file, page).map_err(|e| format!("{}: {e}", file.display()))?;
         let pass = out.results.iter().filter(|r| r.passes()).count();
         all_pass &= pass == out.results.len();
-        let _ =
-            writeln!(index, "| [{0}]({0}.md) | {1} | {2} | {pass} |", study.name, study.description, out.results.len());
+        let _ = writeln!(
+            index,
+            "| [{0}]({0}.md) | {1} | {2} | {pass} |",
+            study.name(),
+            study.description(),
+            out.results.len()
+        );
         eprintln!("kinspray-verify: {} written in {:.1} s", file.display(), started.elapsed().as_secs_f64());
     }
     let file = dir.join("README.md");

@@ -1,12 +1,31 @@
 //! The `drag-laws` study: every drag and viscosity law over its range.
 
-use crate::studies::ExtraPlot;
+use crate::study::{Extra, ExtraPlot, Study, Tier};
 use kinspray::gas::{ConstantViscosity, Keyes, PowerLaw, Sutherland, ViscosityLaw};
 use kinspray::particles::drag::{
     CunninghamConstants, DragInput, DragLaw, Epstein, Henderson, Loth, SchillerNaumann, Stokes, StokesCunningham,
 };
 use serde_json::{Value, json};
 use std::fmt::Write;
+
+/// The `drag-laws` study.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct DragLaws;
+
+impl Study for DragLaws {
+    fn name(&self) -> &'static str {
+        "drag-laws"
+    }
+    fn description(&self) -> &'static str {
+        "particle drag coefficients (Stokes to Loth) over Re and Mach; viscosity laws for air"
+    }
+    fn intro(&self) -> &'static str {
+        DRAG_INTRO
+    }
+    fn extra(&self, _tier: Tier) -> Extra {
+        drag_extra()
+    }
+}
 
 fn input(re: f64, m: f64) -> DragInput<f64> {
     DragInput::from_re_mach(re, m, 1.4).expect("Re > 0, M >= 0")
@@ -23,7 +42,7 @@ fn laws(s: &DragInput<f64>) -> Vec<(&'static str, f64)> {
     ]
 }
 
-pub fn drag_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
+fn drag_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
     let mut rows = Vec::new();
     let mut md = String::from("## C_D against Re at fixed Mach\n\n");
     let mut plots = Vec::new();
@@ -106,7 +125,7 @@ pub fn drag_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
     (md, rows, plots)
 }
 
-pub const DRAG_INTRO: &str = "Drag coefficients of every drag law over Re = 0.01–10^4 at Mach 0.1–10 (Kn from \
+const DRAG_INTRO: &str = "Drag coefficients of every drag law over Re = 0.01–10^4 at Mach 0.1–10 (Kn from \
 Kn = sqrt(pi gamma/2) M/Re, gamma = 1.4, T_w/T = 1), and the viscosity laws for air from 10 to 1000 K. The tests \
 hold Henderson and Loth to the computed anchors of `docs/reference-values.md` (Henderson and Loth drag anchors) (0.2 %), the \
 viscosity laws to its viscosity table. JSON rows: `law`, `re`, `mach`, `kn`, `cd`; for viscosity `law`, `temperature`, \

@@ -1,6 +1,6 @@
 //! The `materials` study: single-point drivers of the material models.
 
-use crate::studies::ExtraPlot;
+use crate::study::{Extra, ExtraPlot, Study, Tier};
 use kinspray::materials::cards::{self, CeramicCard, MetalCard};
 use kinspray::materials::hugoniot::flyer_plate;
 use kinspray::materials::{
@@ -8,6 +8,25 @@ use kinspray::materials::{
 };
 use serde_json::{Value, json};
 use std::fmt::Write;
+
+/// The `materials` study.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Materials;
+
+impl Study for Materials {
+    fn name(&self) -> &'static str {
+        "materials"
+    }
+    fn description(&self) -> &'static str {
+        "material models: Hugoniot tables, Johnson-Cook and JH-2 curves, stress-strain paths at 1e3-1e9 /s"
+    }
+    fn intro(&self) -> &'static str {
+        MATERIALS_INTRO
+    }
+    fn extra(&self, _tier: Tier) -> Extra {
+        materials_extra()
+    }
+}
 
 const RATES: [f64; 3] = [1e3, 1e6, 1e9];
 
@@ -78,7 +97,7 @@ fn drive<E: EquationOfState, S: StrengthModel>(
     curve
 }
 
-pub fn materials_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
+fn materials_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
     let mut rows = Vec::new();
     let mut md = String::new();
     let metals: Vec<MetalCard> = vec![cards::ofhc_copper(), cards::steel_4340()];
@@ -243,7 +262,7 @@ fn slug(s: &str) -> String {
     s.chars().map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '-' }).collect()
 }
 
-pub const MATERIALS_INTRO: &str = "Single-point drivers of the material models with the cards of \
+const MATERIALS_INTRO: &str = "Single-point drivers of the material models with the cards of \
 `kinspray::materials::cards` (parameters and provenance in their documentation): flyer-plate Hugoniot \
 states, Johnson–Cook flow stress and failure strain, JH-2 intact and fractured strength, and deformation \
 paths through the material-point update (hypoelastic Jaumann rate, radial return, damage, plastic-work \

@@ -1,7 +1,7 @@
 //! The `particles-analytic` study: the tracker on flows with known answers
 //! and the drag/viscosity sensitivity in the nozzle-and-jet field.
 
-use crate::studies::ExtraPlot;
+use crate::study::{Extra, ExtraPlot, Study, Tier};
 use kinspray::gas::{Keyes, R_AIR, Sutherland, ViscosityLaw};
 use kinspray::ode::{AbmParams, StepControl, StiffnessPolicy};
 use kinspray::particles::drag::{CunninghamConstants, Epstein};
@@ -16,6 +16,25 @@ use serde_json::{Value, json};
 use std::fmt::Write;
 use std::time::Instant;
 
+/// The `particles-analytic` study.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ParticlesAnalytic;
+
+impl Study for ParticlesAnalytic {
+    fn name(&self) -> &'static str {
+        "particles-analytic"
+    }
+    fn description(&self) -> &'static str {
+        "particle tracker: integrator order, impact efficiency vs theory, drag/viscosity law in the nozzle jet"
+    }
+    fn intro(&self) -> &'static str {
+        PARTICLES_INTRO
+    }
+    fn extra(&self, _tier: Tier) -> Extra {
+        particles_extra()
+    }
+}
+
 fn air(u: [f64; 2]) -> GasState<2> {
     GasState { density: 1.177, velocity: u, pressure: 101_325.0, temperature: 300.0, viscosity: 1.846e-5 }
 }
@@ -26,7 +45,7 @@ fn adaptive(tol: f64) -> AbmParams {
 
 /// The aerosol-deposition nozzle (`NozzleJet::aerosol_deposition`, geometry in
 /// `docs/theory/particles.md`) with a model jet.
-pub fn ad_nozzle<V: ViscosityLaw>(viscosity: V) -> NozzleJet<V> {
+fn ad_nozzle<V: ViscosityLaw>(viscosity: V) -> NozzleJet<V> {
     NozzleJet::aerosol_deposition(viscosity)
 }
 
@@ -70,7 +89,7 @@ impl NozzleRun {
 /// Runs `n` particles of diameter `d` through the AD nozzle and jet (exact, or
 /// tabulated on 2048 nodes per side), with the nozzle walls, the substrate and
 /// the backplate as surfaces.
-pub fn nozzle_run<V: ViscosityLaw>(viscosity: V, drag: DragModel, d: f64, n: usize, tabulated: bool) -> NozzleRun {
+fn nozzle_run<V: ViscosityLaw>(viscosity: V, drag: DragModel, d: f64, n: usize, tabulated: bool) -> NozzleRun {
     let exact = ad_nozzle(viscosity);
     let mut walls = target();
     walls.extend(exact.walls());
@@ -118,7 +137,7 @@ fn run_through<F: FlowField<2>>(field: &F, walls: &[Wall], drag: DragModel, d: f
     NozzleRun { mean_normal_velocity, fractions, steps: r.stats.steps, wall_time }
 }
 
-pub fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
+fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
     let mut md = String::new();
     let mut rows = Vec::new();
     let mut plots = Vec::new();
@@ -281,6 +300,6 @@ pub fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
     (md, rows, plots)
 }
 
-pub const PARTICLES_INTRO: &str = "The Lagrangian tracker (ABM4 PECE through `AdamsBatch`) on flows with known \
+const PARTICLES_INTRO: &str = "The Lagrangian tracker (ABM4 PECE through `AdamsBatch`) on flows with known \
 answers, and the sensitivity of impact velocity to the drag and viscosity law in the cheapest (analytic) \
 nozzle-and-jet field.";

@@ -1,0 +1,116 @@
+//! The quick tier of every verification study, from the same definitions as
+//! the report (`kinspray_verification::studies`): every series must reach its
+//! required order, errors of the DG studies must decrease with resolution,
+//! and every error must equal the pinned one in
+//! `tests/data/reference-errors/quick_tier.json` (relative 1e-8,
+//! `kinspray::verify::reference`; regenerate with `KINSPRAY_BLESS=1`). The
+//! full tiers run in `kinspray-verify report`.
+
+use kinspray::verify::{ConvergenceResult, check_pinned};
+use kinspray_verification::drivers::{
+    MeshSpec, ScalarCase, TubeFlux, run_shock_tube, scalar_convergence, shock_tube_cases,
+};
+use kinspray_verification::studies::{
+    AdamsOrder, Advection, BurgersMms, EulerMms, EulerVortex, FreeStream, RkOrder, ShockTubes,
+};
+use kinspray_verification::study::{Study, Tier};
+use std::path::PathBuf;
+
+/// Runs `study`'s quick tier, asserts its orders (and decreasing errors when
+/// `decreasing`), pins its errors, and returns its series.
+fn quick(study: &dyn Study, decreasing: bool) -> Vec<ConvergenceResult> {
+    let out = study.run(Tier::Quick).unwrap_or_else(|e| panic!("{e}"));
+    for r in &out.results {
+        assert!(r.passes(), "order too low:\n{}", r.markdown());
+        if decreasing {
+            assert!(r.error.windows(2).all(|w| w[1] < w[0]), "error does not decrease:\n{}", r.markdown());
+        }
+    }
+    pin(study.name(), &out.results);
+    out.results
+}
+
+fn pin(test: &str, all: &[ConvergenceResult]) {
+    let file = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/reference-errors/quick_tier.json");
+    check_pinned(&file, test, all).unwrap_or_else(|e| panic!("{e}"));
+}
+
+/// Linear advection, 1-D/2-D/3-D Cartesian (N = 1–5, 1–5, 1–3), perturbed
+/// and Gmsh hierarchies (N = 1–4). Requirement (issue #2): least-squares L2
+/// order ≥ N + 1 − 0.2 on three resolutions, L1 likewise, L∞ ≥ N + 1 − 0.5
+/// (the study's `expectation` for generic meshes).
+#[test]
+fn advection() {
+    assert_eq!(quick(&Advection, true).len(), 3 * (5 + 5 + 3 + 4 + 4));
+}
+
+/// Burgers with AD sources, weak and entropy-conservative split form, 1-D and 2-D, N = 1–4.
+#[test]
+fn burgers_mms() {
+    assert_eq!(quick(&BurgersMms, true).len(), 3 * 2 * 2 * 4);
+}
+
+/// Every Runge–Kutta method on a scalar and a system problem.
+#[test]
+fn rk_order() {
+    assert!(!quick(&RkOrder, false).is_empty());
+}
+
+/// Adams–Bashforth–Moulton, orders 1–5, four modes, three problems.
+#[test]
+fn adams_order() {
+    assert_eq!(quick(&AdamsOrder, false).len(), 5 * 4 * 3);
+}
+
+/// Euler manufactured solutions: 1-D N = 2, 2-D N = 1, 2 weak and split,
+/// 3-D N = 2 split, the supersonic SI case at N = 3. Requirement: L2 ≥ N + 1
+/// − 0.2 for every conserved variable, L∞(ρ) ≥ N + 1 − 0.5 on Cartesian meshes.
+#[test]
+fn euler_mms() {
+    assert!(!quick(&EulerMms, false).is_empty());
+}
+
+/// The isentropic vortex at N = 2 on 16, 32, 64 elements per direction.
+#[test]
+fn euler_vortex() {
+    assert!(!quick(&EulerVortex, false).is_empty());
+}
+
+/// First-order fluxes on the shock tubes; an unexpected failure (or pass) of
+/// a flux on a case is an error of the study.
+#[test]
+fn shock_tubes() {
+    assert!(!quick(&ShockTubes, false).is_empty());
+}
+
+/// A constant state keeps a round-off residual (the study fails above 1e-12).
+#[test]
+fn free_stream() {
+    FreeStream.run(Tier::Quick).unwrap_or_else(|e| panic!("{e}"));
+}
+
+/// Degree 0 (first-order finite volume) is first order in 1-D and 2-D.
+#[test]
+fn advection_degree_0_is_first_order() {
+    let c = MeshSpec::Cartesian(vec![64, 128, 256]);
+    let mut all = scalar_convergence::<1>(ScalarCase::Advection, 0, &c).unwrap();
+    let c = MeshSpec::Cartesian(vec![32, 64, 128]);
+    all.extend(scalar_convergence::<2>(ScalarCase::Advection, 0, &c).unwrap());
+    for r in &all {
+        assert!(r.passes(), "order too low:\n{}", r.markdown());
+        assert!(r.error.windows(2).all(|w| w[1] < w[0]), "error does not decrease:\n{}", r.markdown());
+    }
+    pin("advection_degree_0_is_first_order", &all);
+}
+
+/// Roe's known failure on the 123 problem is an error naming time, cell and
+/// state, not a NaN; Godunov passes the same case.
+#[test]
+fn roe_fails_the_123_problem_with_a_clear_error() {
+    let case = shock_tube_cases().into_iter().find(|c| c.name == "toro-2-123").unwrap();
+    let r = run_shock_tube(&case, TubeFlux::Roe, 100);
+    let msg = r.failure.expect("Roe is not positively conservative");
+    assert!(msg.contains("pressure is not positive") && msg.contains("element") && msg.contains("at t ="), "{msg}");
+    // The exact Godunov flux passes the same problem.
+    assert!(run_shock_tube(&case, TubeFlux::Godunov, 100).failure.is_none());
+}
