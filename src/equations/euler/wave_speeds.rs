@@ -18,7 +18,7 @@
 //!   $\hat p = \Big(\frac{(a_L + a_R - \frac{\gamma-1}{2}(v_R - v_L))_+}
 //!   {a_L p_L^{-z} + a_R p_R^{-z}}\Big)^{1/z}$, $z = \frac{\gamma - 1}{2\gamma}$,
 //!   which bounds $p^*$ from above there (their §4; tested against the exact
-//!   solver for γ = 1.1, 1.4, 5/3 and 2 in `tests/euler_fluxes.rs`); for $\gamma > 5/3$
+//!   solver for γ = 1.1, 1.4, 5/3 and 2 in `tests/euler/fluxes.rs`); for $\gamma > 5/3$
 //!   the exact star pressure (Newton, relative tolerance 1e-14) times
 //!   $1 + 10^{-12}$.
 

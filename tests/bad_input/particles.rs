@@ -20,8 +20,7 @@ use kinspray::particles::tracker::{
 };
 use proptest::prelude::*;
 
-mod common;
-use common::any_f64;
+use crate::common::any_f64;
 
 fn air(u: [f64; 2]) -> GasState<2> {
     GasState { density: 1.177, velocity: u, pressure: 101_325.0, temperature: 300.0, viscosity: 1.846e-5 }

@@ -15,8 +15,7 @@ use kinspray::materials::{
 };
 use proptest::prelude::*;
 
-mod common;
-use common::any_f64;
+use crate::common::any_f64;
 
 fn input(eps: f64, rate: f64, t: f64) -> StrengthInput<f64> {
     StrengthInput { plastic_strain: eps, strain_rate: rate, temperature: t, pressure: 0.0, damage: 0.0 }

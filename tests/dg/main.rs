@@ -1,0 +1,10 @@
+//! DG tests: properties (free stream, conservation, errors), point sampling, the space/operator/semidiscretization hooks, VTK output and checkpoints.
+//!
+//! One test binary per group (each module was its own binary before #17),
+//! so the suite links a few binaries instead of two dozen.
+
+mod checkpoint;
+mod properties;
+mod sampler;
+mod semidiscretization;
+mod vtk_output;
