@@ -93,40 +93,24 @@ impl DenseMatrix {
         self.data.iter().fold(0.0, |m, &v| m.max(v.abs()))
     }
 
-    /// The inverse, by Gauss–Jordan elimination with partial pivoting.
+    /// The inverse, from nalgebra's LU factorisation with full pivoting;
+    /// an error if a pivot is below $10^{-14}$ of the largest entry
+    /// (singular to working precision).
     pub fn inverse(&self) -> Result<Self, BasisError> {
         let n = self.rows;
         assert_eq!(n, self.cols, "inverse of a non-square matrix");
-        let mut a = self.clone();
-        let mut inv = Self::identity(n);
+        let a = nalgebra::DMatrix::<f64>::from_fn(n, n, |i, j| self.get(i, j));
+        let lu = a.full_piv_lu();
         let scale = self.max_abs().max(f64::MIN_POSITIVE);
-        for col in 0..n {
-            let piv = (col..n).max_by(|&r, &s| a.get(r, col).abs().total_cmp(&a.get(s, col).abs())).unwrap_or(col);
-            let p = a.get(piv, col);
+        let u = lu.u();
+        for k in 0..n {
+            let p = u[(k, k)];
             if !(p.abs() > 1e-14 * scale) {
-                return Err(BasisError::Singular { n, column: col, pivot: p });
-            }
-            for j in 0..n {
-                a.data.swap(col * n + j, piv * n + j);
-                inv.data.swap(col * n + j, piv * n + j);
-            }
-            for j in 0..n {
-                *a.get_mut(col, j) /= p;
-                *inv.get_mut(col, j) /= p;
-            }
-            for r in 0..n {
-                if r != col {
-                    let f = a.get(r, col);
-                    if f != 0.0 {
-                        for j in 0..n {
-                            *a.get_mut(r, j) -= f * a.get(col, j);
-                            *inv.get_mut(r, j) -= f * inv.get(col, j);
-                        }
-                    }
-                }
+                return Err(BasisError::Singular { n, column: k, pivot: p });
             }
         }
-        Ok(inv)
+        let inv = lu.try_inverse().ok_or(BasisError::Singular { n, column: n - 1, pivot: 0.0 })?;
+        Ok(Self::from_fn(n, n, |i, j| inv[(i, j)]))
     }
 }
 

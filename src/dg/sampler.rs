@@ -262,31 +262,20 @@ impl<const D: usize> Sampler<D> {
     }
 }
 
-/// Solves the $D\times D$ system $J s = r$ (`jac[d]` is column `d`), or `None` if singular.
+/// Solves the $D\times D$ system $J s = r$ (`jac[d]` is column `d`) with
+/// nalgebra's closed-form fixed-size inverse, or `None` if singular.
 fn solve<const D: usize>(jac: &[[f64; D]; D], r: &[f64; D]) -> Option<[f64; D]> {
+    use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
     let a = |row: usize, col: usize| jac[col][row];
     let s = match D {
         1 => [r[0] / a(0, 0), 0.0, 0.0],
         2 => {
-            let det = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
-            [(r[0] * a(1, 1) - a(0, 1) * r[1]) / det, (a(0, 0) * r[1] - a(1, 0) * r[0]) / det, 0.0]
+            let x = Matrix2::from_fn(a).try_inverse()? * Vector2::new(r[0], r[1]);
+            [x[0], x[1], 0.0]
         }
         _ => {
-            let det3 = |c: [[f64; 3]; 3]| {
-                c[0][0] * (c[1][1] * c[2][2] - c[1][2] * c[2][1]) - c[0][1] * (c[1][0] * c[2][2] - c[1][2] * c[2][0])
-                    + c[0][2] * (c[1][0] * c[2][1] - c[1][1] * c[2][0])
-            };
-            let full: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| a(i, j)));
-            let det = det3(full);
-            let mut s = [0.0; 3];
-            for k in 0..3 {
-                let mut c = full;
-                for i in 0..3 {
-                    c[i][k] = r[i];
-                }
-                s[k] = det3(c) / det;
-            }
-            s
+            let x = Matrix3::from_fn(a).try_inverse()? * Vector3::from_fn(|i, _| r[i]);
+            [x[0], x[1], x[2]]
         }
     };
     let out: [f64; D] = std::array::from_fn(|d| s[d]);

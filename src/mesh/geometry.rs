@@ -22,15 +22,14 @@
 use super::{MeshError, UnstructuredMesh};
 use crate::basis::{DenseMatrix, TensorIndex};
 
-/// Determinant of a small square matrix given as rows.
+/// Determinant of a small square matrix given as rows (nalgebra's closed
+/// forms for $D \le 3$).
 pub fn determinant<const D: usize>(a: &[[f64; D]; D]) -> f64 {
     match D {
         1 => a[0][0],
-        2 => a[0][0] * a[1][1] - a[0][1] * a[1][0],
-        _ => {
-            a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
-                + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])
-        }
+        2 => nalgebra::Matrix2::from_fn(|i, j| a[i][j]).determinant(),
+        3 => nalgebra::Matrix3::from_fn(|i, j| a[i][j]).determinant(),
+        _ => nalgebra::DMatrix::from_fn(D, D, |i, j| a[i][j]).determinant(),
     }
 }
 
