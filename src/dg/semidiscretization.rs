@@ -104,7 +104,11 @@ impl<const D: usize, const NV: usize, H: SpatialOperator<D, NV>> Semidiscretizat
     }
 
     /// The largest stable explicit step at Courant number `cfl`: the smallest
-    /// of the operators' limits (`f64::INFINITY` if none limits). Errors as
+    /// of the operators' limits (`f64::INFINITY` if none limits). This is the
+    /// rule for terms of different kinds (a convective and a diffusive limit,
+    /// each with its own `cfl` calibration); two operators of the same kind
+    /// (two advection terms) add their rates, which the smallest limit does
+    /// not see, so give such a sum one operator. Errors as
     /// the operators' ([`HyperbolicOperator`]: `cfl` not positive and
     /// finite, `u` of another length, an inadmissible state or a non-finite
     /// wave speed).
