@@ -99,6 +99,9 @@ impl DenseMatrix {
     pub fn inverse(&self) -> Result<Self, BasisError> {
         let n = self.rows;
         assert_eq!(n, self.cols, "inverse of a non-square matrix");
+        if n == 0 {
+            return Ok(Self::identity(0));
+        }
         let a = nalgebra::DMatrix::<f64>::from_fn(n, n, |i, j| self.get(i, j));
         let lu = a.full_piv_lu();
         let scale = self.max_abs().max(f64::MIN_POSITIVE);
@@ -130,5 +133,6 @@ mod tests {
         }
         let singular = DenseMatrix::from_fn(2, 2, |i, _| i as f64);
         assert!(singular.inverse().is_err());
+        assert_eq!(DenseMatrix::zeros(0, 0).inverse().unwrap().rows(), 0);
     }
 }

@@ -42,11 +42,11 @@ pub enum BasisError {
         x: f64,
     },
     /// A matrix that must be inverted is singular.
-    #[error("matrix of size {n} is singular (pivot {pivot:e} in column {column})")]
+    #[error("matrix of size {n} is singular (pivot {pivot:e} at elimination step {column})")]
     Singular {
         /// Size of the matrix.
         n: usize,
-        /// Column where elimination failed.
+        /// Elimination step (pivot index) where the pivot was too small.
         column: usize,
         /// The pivot found.
         pivot: f64,

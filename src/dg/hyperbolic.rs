@@ -34,7 +34,9 @@ pub struct HyperbolicOperator<const D: usize, const NV: usize, L, F, V> {
     volume_cache: Vec<f64>,
     /// The result of an added (not first) evaluation, before it is added.
     scratch: Vec<[f64; NV]>,
-    n_nodes: usize,
+    /// The shape of the space it was built on: nodes, elements, degree,
+    /// interior and boundary faces, boundary tags.
+    shape: [usize; 6],
 }
 
 impl<const D: usize, const NV: usize, L, F, V> HyperbolicOperator<D, NV, L, F, V>
@@ -65,7 +67,7 @@ where
             face_flux,
             volume_cache,
             scratch: Vec::new(),
-            n_nodes: space.n_nodes(),
+            shape: shape_of(space),
         })
     }
 
@@ -92,11 +94,13 @@ where
         &self.volume_cache
     }
 
+    /// The space must have the shape of the one the operator was built on
+    /// (its tables index the operator's buffers and boundary conditions).
     fn check_space(&self, space: &DgSpace<D>) -> Result<(), DgError> {
-        if space.n_nodes() == self.n_nodes {
+        if shape_of(space) == self.shape {
             Ok(())
         } else {
-            Err(DgError::SizeMismatch { what: "space", expected: self.n_nodes, got: space.n_nodes() })
+            Err(DgError::SizeMismatch { what: "space", expected: self.shape[0], got: space.n_nodes() })
         }
     }
 
@@ -277,6 +281,18 @@ where
     }
 }
 
+/// Nodes, elements, degree, interior faces, boundary faces and tags of a space.
+fn shape_of<const D: usize>(space: &DgSpace<D>) -> [usize; 6] {
+    [
+        space.n_nodes(),
+        space.n_elements(),
+        space.degree(),
+        space.n_interior_faces(),
+        space.n_boundary_faces(),
+        space.boundary_tags().len(),
+    ]
+}
+
 /// The element pass as a job for [`dispatch`].
 struct Elements<'a, const D: usize, const NV: usize, L, F, V> {
     op: &'a HyperbolicOperator<D, NV, L, F, V>,
@@ -336,15 +352,19 @@ where
         mode: Accumulate,
     ) -> Result<(), DgError> {
         self.check_space(space)?;
+        space.check_len("u", u.len())?;
+        space.check_len("du", du.len())?;
         match mode {
             Accumulate::Overwrite => self.evaluate_into(space, u, t, du),
             Accumulate::Add => {
                 let mut scratch = std::mem::take(&mut self.scratch);
                 scratch.resize(du.len(), [0.0; NV]);
                 let r = self.evaluate_into(space, u, t, &mut scratch);
-                for (d, s) in du.iter_mut().zip(&scratch) {
-                    for k in 0..NV {
-                        d[k] += s[k];
+                if r.is_ok() {
+                    for (d, s) in du.iter_mut().zip(&scratch) {
+                        for k in 0..NV {
+                            d[k] += s[k];
+                        }
                     }
                 }
                 self.scratch = scratch;

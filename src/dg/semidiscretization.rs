@@ -113,6 +113,7 @@ impl<const D: usize, const NV: usize, H: SpatialOperator<D, NV>> Semidiscretizat
     /// finite, `u` of another length, an inadmissible state or a non-finite
     /// wave speed).
     pub fn max_dt(&self, u: &[[f64; NV]], t: f64, cfl: f64) -> Result<f64, DgError> {
+        super::space::check_cfl(cfl)?;
         self.space.check_len("u", u.len())?;
         let mut dt = self.first.max_dt(&self.space, u, t, cfl)?;
         for op in &self.added {

@@ -214,12 +214,12 @@ impl<const D: usize> DgSpace<D> {
 
     /// The element across local face `face` (`2 * direction + side`) of
     /// element `element`, or `None` on the boundary (periodic faces have a
-    /// neighbour). An indicator smoothed across neighbours reads it.
-    ///
-    /// # Panics
-    /// If `element` or `face` is out of range (an indexing error of the caller).
+    /// neighbour) and for an element or face out of range. An indicator
+    /// smoothed across neighbours reads it.
     pub fn neighbour(&self, element: usize, face: usize) -> Option<usize> {
-        assert!(element < self.n_elements && face < 2 * D, "element {element} face {face} out of range");
+        if element >= self.n_elements || face >= 2 * D {
+            return None;
+        }
         match self.neighbours[element * 2 * D + face] {
             NO_NEIGHBOUR => None,
             e => Some(e as usize),
@@ -255,13 +255,15 @@ impl<const D: usize> DgSpace<D> {
         if got == expected { Ok(()) } else { Err(DgError::SizeMismatch { what, expected, got }) }
     }
 
-    /// [`DgError::InvalidState`] at node `i` of element `e` with state `u` at time `t`.
+    /// [`DgError::InvalidState`] at node `i` of element `e` with state `u` at
+    /// time `t` (with no coordinates if the node is not in the space).
     pub fn state_error<const NV: usize>(&self, t: f64, e: usize, i: usize, u: &[f64; NV], reason: String) -> DgError {
+        let x = (i < self.tensor.len()).then(|| self.geometry.x.get(e * self.tensor.len() + i)).flatten();
         DgError::InvalidState {
             time: t,
             element: e,
             node: i,
-            x: self.geometry.x[e * self.tensor.len() + i].to_vec(),
+            x: x.map_or_else(Vec::new, |x| x.to_vec()),
             state: u.to_vec(),
             reason,
         }

@@ -88,6 +88,9 @@ pub(crate) fn courant_steps<S: OdeSystem>(
         // The last step ends at t1 exactly; a step within round-off of the end takes it there.
         let last = t + h >= t1 - 1e-14 * t1.abs().max(1.0);
         let hh = if last { t1 - t } else { h };
+        if !last && t + hh <= t {
+            return Err(OdeError::StepSizeTooSmall { time: t, step: hh, min: t.abs() * f64::EPSILON });
+        }
         step(sys, y, t, hh, bound)?;
         t = if last { t1 } else { t + hh };
     }

@@ -60,8 +60,11 @@ pub trait OdeSystem {
     }
 
     /// Limits a state in place (a positivity limiter): the Runge–Kutta
-    /// integrators call it on every stage state and step result, after the
-    /// stage hook. An error stops the integration. Default: nothing.
+    /// integrators call it on every stage state after the first (the first is
+    /// the previous step's result, already limited) and on every step
+    /// result, after the stage hook; the Adams integrators refuse a system
+    /// that [`limits`](Self::limits). An error stops the integration.
+    /// Default: nothing.
     fn limit(&mut self, _t: f64, _y: &mut [f64]) -> Result<(), Self::Error> {
         Ok(())
     }

@@ -183,6 +183,10 @@ fn stage_limiters_run_after_every_stage_and_can_fail() {
     let e = ls.integrate(&mut failing, &mut y, 0.0, dt, dt, None).unwrap_err();
     assert!(matches!(e, OdeError::Limiter { .. }), "{e}");
     assert!(e.to_string().contains("cannot limit") && e.to_string().contains("element 2"), "{e}");
+    // The Adams integrators do not apply limiters, so they refuse a limited system.
+    let mut abm = kinspray::ode::AdamsBashforthMoulton::new(y.len(), kinspray::ode::AbmParams::default()).unwrap();
+    let e = abm.integrate(&mut dg, 0.0, &mut y, dt, None).unwrap_err();
+    assert!(matches!(e, OdeError::InvalidParameter { field: "system", .. }), "{e}");
 }
 
 /// The default viscous prescription: a Dirichlet condition's state, the
@@ -280,6 +284,15 @@ fn the_step_limit_is_the_smallest_and_spaces_must_match() {
     let mut wrong = Semidiscretization::from_operator(space.clone(), advection(&other, [1.0, 0.5]));
     let mut du = vec![[0.0]; u.len()];
     assert!(matches!(wrong.rhs(&u, 0.0, &mut du), Err(DgError::SizeMismatch { what: "space", .. })));
+    // Same node count, other faces and tags (bounded instead of periodic): refused too.
+    let bounded = DgSpace::new(&square(4, false), DgParams { degree: 2, ..Default::default() }).unwrap();
+    assert_eq!(bounded.n_nodes(), space.n_nodes());
+    let mut wrong = Semidiscretization::from_operator(bounded, advection(&space, [1.0, 0.5]));
+    assert!(matches!(wrong.rhs(&u, 0.0, &mut du), Err(DgError::SizeMismatch { what: "space", .. })));
+    // Out-of-range indices are not panics.
+    assert_eq!(space.neighbour(space.n_elements(), 0), None);
+    assert_eq!(space.neighbour(0, 4), None);
+    assert!(matches!(space.state_error(0.0, 99, 99, &[1.0], "x".into()), DgError::InvalidState { .. }));
 }
 
 /// The Courant driver steps at c·stable_step and ends exactly at t1; on a

@@ -89,6 +89,13 @@ impl AdamsBashforthMoulton {
         events: Option<&mut dyn EventFunction>,
     ) -> Result<AbmOutcome, OdeError> {
         crate::ode::check_size(self.n, y.len())?;
+        if sys.limits() {
+            // A limited state would not match the history the multistep formula extrapolates.
+            return Err(OdeError::InvalidParameter {
+                field: "system",
+                reason: "the system has stage limiters, which the Adams integrator does not apply; use a Runge-Kutta integrator".into(),
+            });
+        }
         if t0 != self.t {
             self.t = t0;
             self.count = 0;
