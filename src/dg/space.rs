@@ -272,9 +272,10 @@ impl<const D: usize> DgSpace<D> {
     /// The explicit step limit of a diffusion term with diffusivity
     /// $\lambda_v(\mathbf u_i) \ge 0$ (m²/s; the kinematic viscosity, or
     /// $\max(\mu/\rho, \gamma\mu/(\rho\,\mathrm{Pr}))$ for Navier–Stokes) at
-    /// Courant number `cfl`, in the form of PyFR (Witherden, Farrington,
-    /// Vincent, Comput. Phys. Commun. 185 (2014) 3028; see
-    /// `navier-stokes-and-shock-capturing.md` §1.6):
+    /// Courant number `cfl`, in the form of FLEXI's viscous limit (Krais et
+    /// al., Comput. Math. Appl. 81 (2021) 186; `calctimestep.f90`, see
+    /// `navier-stokes-and-shock-capturing.md` §1.6, where FLEXI's DFL scale
+    /// times $\alpha_v(N)\,r_{RK}$ is the `cfl` here):
     /// $$\Delta t_v = \text{cfl}\,\frac{4}{(2N+1)^2\,\max_i \lambda_v(\mathbf u_i)\sum_d |\nabla\xi_d|_i^2},
     /// \qquad \nabla\xi_d = J\mathbf a^d / J,$$
     /// where `cfl` absorbs the method's stability factor. `f64::INFINITY`
