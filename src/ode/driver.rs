@@ -97,55 +97,42 @@ pub(crate) fn courant_steps<S: OdeSystem>(
     Ok(())
 }
 
-impl TimeIntegrator for ExplicitRungeKutta {
-    fn order(&self) -> usize {
-        self.tableau().order
-    }
+/// The fixed step is the integrator's own `integrate`; the Courant step runs
+/// its `step_bounded` in [`courant_steps`]. Both families share this shape.
+macro_rules! one_step_integrator {
+    ($ty:ty, |$s:ident| $order:expr) => {
+        impl TimeIntegrator for $ty {
+            fn order(&self) -> usize {
+                let $s = self;
+                $order
+            }
 
-    fn advance<S: OdeSystem>(
-        &mut self,
-        sys: &mut S,
-        y: &mut [f64],
-        t0: f64,
-        t1: f64,
-        step: TimeStep,
-    ) -> Result<IntegrationStats, OdeError> {
-        match step {
-            TimeStep::Fixed(dt) => self.integrate(sys, y, t0, t1, dt, None),
-            TimeStep::Courant(c) => {
-                let before = self.stats();
-                let size = (self.size(), self.growth_limit());
-                courant_steps(sys, y, size, (t0, t1, c), |sys, y, t, h, b| self.step_bounded(sys, t, y, h, None, b))?;
-                Ok(stats_since(self.stats(), before))
+            fn advance<S: OdeSystem>(
+                &mut self,
+                sys: &mut S,
+                y: &mut [f64],
+                t0: f64,
+                t1: f64,
+                step: TimeStep,
+            ) -> Result<IntegrationStats, OdeError> {
+                match step {
+                    TimeStep::Fixed(dt) => self.integrate(sys, y, t0, t1, dt, None),
+                    TimeStep::Courant(c) => {
+                        let before = self.stats();
+                        let size = (self.size(), self.growth_limit());
+                        courant_steps(sys, y, size, (t0, t1, c), |sys, y, t, h, b| {
+                            self.step_bounded(sys, t, y, h, None, b)
+                        })?;
+                        Ok(stats_since(self.stats(), before))
+                    }
+                }
             }
         }
-    }
+    };
 }
 
-impl TimeIntegrator for LowStorageRk {
-    fn order(&self) -> usize {
-        self.order
-    }
-
-    fn advance<S: OdeSystem>(
-        &mut self,
-        sys: &mut S,
-        y: &mut [f64],
-        t0: f64,
-        t1: f64,
-        step: TimeStep,
-    ) -> Result<IntegrationStats, OdeError> {
-        match step {
-            TimeStep::Fixed(dt) => self.integrate(sys, y, t0, t1, dt, None),
-            TimeStep::Courant(c) => {
-                let before = self.stats();
-                let size = (self.size(), self.growth_limit());
-                courant_steps(sys, y, size, (t0, t1, c), |sys, y, t, h, b| self.step_bounded(sys, t, y, h, None, b))?;
-                Ok(stats_since(self.stats(), before))
-            }
-        }
-    }
-}
+one_step_integrator!(ExplicitRungeKutta, |s| s.tableau().order);
+one_step_integrator!(LowStorageRk, |s| s.order);
 
 impl From<super::AbmStats> for IntegrationStats {
     /// The common counters (accepted and rejected steps, right-hand sides)

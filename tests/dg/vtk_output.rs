@@ -234,6 +234,9 @@ fn bad_arguments_are_errors_naming_them() {
     let e = err(dg.write_vtu(&scratch("bad.vtu"), &u, &[PointField { name: "density", components: 1, values: &p }]));
     assert!(e.contains("distinct"), "{e}");
     assert!(err(dg.write_vtu(&scratch("bad.vtk"), &u, &[])).contains("`path`"));
+    // On the space, the variable names must match the number of variables.
+    let e = err(dg.space().write_vtu(&scratch("bad.vtu"), &["rho", "m"], &u, &[]));
+    assert!(e.contains("`names`") && e.contains("2 names for 4 variables"), "{e}");
     assert!(err(dg.write_vtu(&scratch("bad.vtu"), &u[1..], &[])).contains("`u`"));
     let missing = std::path::Path::new("/nonexistent-kinspray-dir/out.vtu");
     assert!(err(dg.write_vtu(missing, &u, &[])).contains("writing /nonexistent-kinspray-dir/out.vtu"));
