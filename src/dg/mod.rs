@@ -38,6 +38,7 @@
 mod analysis;
 mod boundary;
 pub mod boundary_conditions;
+pub mod diagnostics;
 mod hyperbolic;
 pub mod kernel;
 mod operator;

@@ -53,6 +53,18 @@ pub trait SpatialOperator<const D: usize, const NV: usize>: Send {
         dt.iter_mut().for_each(|d| *d = global);
         Ok(())
     }
+
+    /// Adds this operator's outward flux of the conserved variables at every
+    /// boundary face node, from its last [`apply`](Self::apply), scaled by the
+    /// surface Jacobian, into `out` (`out[b * nodes_per_face + k]` for
+    /// boundary face `b`, face node `k`; the space's
+    /// `n_boundary_faces() * nodes_per_face()` entries). "Outward" means the
+    /// term removes $\oint \mathbf G\,dA$ from the domain: the numerical
+    /// flux $\mathbf F^*\cdot\mathbf n$ for a hyperbolic operator,
+    /// $-(\mathbf F^v\cdot\mathbf n)^*$ for a viscous one; the
+    /// semidiscretization sums them into [`crate::dg::diagnostics::BoundaryFluxes`].
+    /// Default: nothing (an operator without boundary terms, e.g. a source).
+    fn add_boundary_flux(&self, _space: &DgSpace<D>, _out: &mut [[f64; NV]]) {}
 }
 
 /// A limiter applied to every Runge–Kutta stage state and step result.

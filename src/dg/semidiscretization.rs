@@ -145,6 +145,15 @@ impl<const D: usize, const NV: usize, H: SpatialOperator<D, NV>> Semidiscretizat
         r
     }
 
+    /// Adds every operator's outward boundary flux of its last evaluation
+    /// ([`SpatialOperator::add_boundary_flux`]) into `out`.
+    pub(crate) fn add_boundary_flux(&self, out: &mut [[f64; NV]]) {
+        self.first.add_boundary_flux(&self.space, out);
+        for op in &self.added {
+            op.add_boundary_flux(&self.space, out);
+        }
+    }
+
     /// Applies every stage limiter to `u` at time `t`, in order.
     pub fn limit(&mut self, u: &mut [[f64; NV]], t: f64) -> Result<(), DgError> {
         self.space.check_len("u", u.len())?;

@@ -4,6 +4,7 @@
 //! so the suite links a few binaries instead of two dozen.
 
 mod checkpoint;
+mod diagnostics;
 mod navier_stokes;
 mod parabolic;
 mod properties;

@@ -12,12 +12,12 @@ use kinspray::gas::{ConstantViscosity, IdealGas};
 use kinspray::mesh::CartesianMesh;
 use kinspray::riemann::Hllc;
 
-const H: f64 = 1e-4;
-const U: f64 = 50.0;
+pub(super) const H: f64 = 1e-4;
+pub(super) const U: f64 = 50.0;
 const T0: f64 = 300.0;
-const P0: f64 = 1000.0;
-const MU: f64 = 1.8e-5;
-const PR: f64 = 0.72;
+pub(super) const P0: f64 = 1000.0;
+pub(super) const MU: f64 = 1.8e-5;
+pub(super) const PR: f64 = 0.72;
 
 /// Plane Couette flow with viscous heating between an isothermal wall at
 /// rest (y = 0, T0) and an adiabatic wall moving at U (y = H):
@@ -344,12 +344,22 @@ fn steady_runs_resume_from_checkpoints_and_report_divergence() {
     assert!(matches!(semi.element_dt(&u, 0.0, 0.8, &mut dt), Err(DgError::SizeMismatch { what: "dt", .. })));
 }
 
-type CouetteSemi = kinspray::dg::Semidiscretization<2, 4, HyperbolicOperator<2, 4, Euler<2>, Hllc, WeakForm>>;
+pub(super) type CouetteSemi =
+    kinspray::dg::Semidiscretization<2, 4, HyperbolicOperator<2, 4, Euler<2>, Hllc, WeakForm>>;
 
 /// The Couette semidiscretization (BR1) at `degree` and the exact nodal state.
 fn couette_semi(degree: usize, scheme: ViscousScheme) -> (CouetteSemi, Vec<[f64; 4]>) {
     let m = CartesianMesh::<2>::new([0.0, 0.0], [2.0 * H, H], [2, 4], [true, false]).build().unwrap();
-    let space = DgSpace::new(&m, DgParams { degree, parallelism: Parallelism::Serial }).unwrap();
+    couette_semi_on(&m, degree, scheme)
+}
+
+/// The Couette semidiscretization on `m` (x periodic, walls tagged `y-`, `y+`).
+pub(super) fn couette_semi_on(
+    m: &kinspray::mesh::UnstructuredMesh<2>,
+    degree: usize,
+    scheme: ViscousScheme,
+) -> (CouetteSemi, Vec<[f64; 4]>) {
+    let space = DgSpace::new(m, DgParams { degree, parallelism: Parallelism::Serial }).unwrap();
     let ns = NavierStokes::<2, _>::new(IdealGas::AIR, PR, ConstantViscosity(MU)).unwrap();
     let euler = *ns.euler();
     let bcs = BoundaryConditions::new()

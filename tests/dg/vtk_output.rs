@@ -263,3 +263,28 @@ fn pvd_series_lists_every_output_and_rejects_time_going_back() {
     assert!(series.add(f64::NAN, &scratch("series-2.vtu")).is_err());
     assert!(PvdSeries::new(scratch("series.xml")).is_err());
 }
+
+/// The derived flow fields go out next to the solution and read back at the nodes.
+#[test]
+fn flow_fields_are_written_next_to_the_solution() {
+    use kinspray::dg::diagnostics::{FLOW_FIELD_NAMES, FlowFields};
+    use kinspray::dg::{DgSpace, Extrapolation, Parallelism};
+    use kinspray::equations::NavierStokes;
+    use kinspray::gas::Sutherland;
+    let euler = Euler::<2>::new(IdealGas::AIR);
+    let m = CartesianMesh::<2>::new([0.0, 0.0], [1e-3, 1e-3], [2, 2], [false, false]).build().unwrap();
+    let space = DgSpace::new(&m, kinspray::dg::DgParams { degree: 2, parallelism: Parallelism::Serial }).unwrap();
+    let u: Vec<[f64; 4]> = space.project(|x| state(&euler, x));
+    let ns = NavierStokes::<2, _>::new(IdealGas::AIR, 0.72, Sutherland::AIR).unwrap();
+    let bcs = BoundaryConditions::new().with_all(space.boundary_tags(), || Extrapolation);
+    let ff = FlowFields::compute(&space, &ns, bcs, &u, 0.0, 1e-3).unwrap();
+    let path = scratch("flow_fields.vtu");
+    let names = ConservationLaw::<2, 4>::variable_names(&euler);
+    space.write_vtu(&path, &names, &u, &ff.point_fields()).unwrap();
+    let g = read(&path);
+    assert_eq!(g.point.len(), 4 + FLOW_FIELD_NAMES.len());
+    for name in FLOW_FIELD_NAMES {
+        let (_, values) = g.point.iter().find(|(n, _)| n == name).unwrap_or_else(|| panic!("{name} missing"));
+        assert_eq!(values.as_slice(), ff.column(name).unwrap(), "{name}");
+    }
+}
