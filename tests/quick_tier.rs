@@ -11,7 +11,7 @@ use kinspray_verification::drivers::{
     MeshSpec, ScalarCase, TubeFlux, run_shock_tube, scalar_convergence, shock_tube_cases,
 };
 use kinspray_verification::studies::{
-    AdamsOrder, Advection, BurgersMms, EulerMms, EulerVortex, FreeStream, NsMms, RkOrder, ShockTubes,
+    AdamsOrder, Advection, BurgersMms, EulerMms, EulerVortex, FreeStream, Nozzle, NsMms, RkOrder, ShockTubes,
 };
 use kinspray_verification::study::{Study, Tier};
 use std::path::PathBuf;
@@ -33,6 +33,39 @@ fn quick(study: &dyn Study, decreasing: bool) -> Vec<ConvergenceResult> {
 fn pin(test: &str, all: &[ConvergenceResult]) {
     let file = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/reference-errors/quick_tier.json");
     check_pinned(&file, test, all).unwrap_or_else(|e| panic!("{e}"));
+}
+
+/// The choked nozzle (issue #13): inviscid mass flux within 1 % of the 1-D
+/// choked value on both meshes and closer to the corrected (planar throat)
+/// value on the finer one, converged, the mass imbalance below 1e-6 of the
+/// flux; local steps cheaper than global ones; the outlet reflections as the
+/// page explains them (the fully imposed back pressure reflects, |R| > 0.95;
+/// the characteristic far field does not, |R| < 1e-5).
+#[test]
+fn nozzle() {
+    let out = Nozzle.run(Tier::Quick).unwrap_or_else(|e| panic!("{e}"));
+    let rows = |kind: &'static str| out.json_rows.iter().filter(move |r| r["kind"] == kind);
+    let flux: Vec<_> = rows("mass-flux").collect();
+    assert_eq!(flux.len(), 2);
+    for r in &flux {
+        assert!(r["converged"].as_bool().unwrap(), "{r}");
+        assert!(r["relative_error"].as_f64().unwrap().abs() < 1e-2, "{r}");
+    }
+    let corrected = |r: &serde_json::Value| r["corrected_error"].as_f64().unwrap().abs();
+    assert!(corrected(flux[1]) < 0.5 * corrected(flux[0]), "{} then {}", flux[0], flux[1]);
+    for r in rows("mass-balance") {
+        assert!(r["imbalance"].as_f64().unwrap().abs() < 1e-6, "{r}");
+    }
+    let cost: Vec<_> = rows("steady-cost").collect();
+    assert!(cost[0]["lts"].as_bool().unwrap() && cost[0]["iterations"].as_u64() < cost[1]["iterations"].as_u64());
+    for r in rows("reflection") {
+        let a = r["reflected_amplitude"].as_f64().unwrap();
+        match r["outlet"].as_str().unwrap() {
+            "pressure-outlet" => assert!(a > 0.95, "{r}"),
+            "far-field" => assert!(a < 1e-5, "{r}"),
+            _ => assert!(a < 1e-2, "{r}"),
+        }
+    }
 }
 
 /// Linear advection, 1-D/2-D/3-D Cartesian (N = 1–5, 1–5, 1–3), perturbed

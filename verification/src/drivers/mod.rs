@@ -7,6 +7,7 @@ mod adams_order;
 mod dg_scalar;
 mod euler_smooth;
 mod navier_stokes;
+mod nozzle;
 mod rk_order;
 mod shock_tubes;
 mod work_precision;
@@ -18,6 +19,10 @@ pub use euler_smooth::{
     fastest_per_error, vortex_work_point,
 };
 pub use navier_stokes::{NsForm, NsMmsCase, ViscosityKind, ns_mms_convergence};
+pub use nozzle::{
+    BACK_PRESSURE_RATIO, CURVATURE, NozzleCase, NozzleRun, PulseOutlet, THROAT, TOTAL_PRESSURE, TOTAL_TEMPERATURE,
+    area_mach, choked_mass_flux, nozzle_mesh, outlet_reflection, planar_discharge_coefficient, run_nozzle, wall_height,
+};
 pub use rk_order::{RkMethod, default_steps, rk_convergence, rk_stability_interval};
 pub use shock_tubes::{
     KNOWN_FAILURES, ShockTubeRun, ShockTubeStudy, TubeFlux, run_shock_tube, shock_tube_required_order, shock_tube_study,

@@ -8,6 +8,7 @@ mod euler_mms;
 mod euler_vortex;
 mod free_stream;
 mod materials;
+mod nozzle;
 mod ns_mms;
 mod ode_work_precision;
 mod particles_analytic;
@@ -23,6 +24,7 @@ pub use euler_mms::EulerMms;
 pub use euler_vortex::EulerVortex;
 pub use free_stream::FreeStream;
 pub use materials::Materials;
+pub use nozzle::Nozzle;
 pub use ns_mms::NsMms;
 pub use ode_work_precision::OdeWorkPrecision;
 pub use particles_analytic::ParticlesAnalytic;
@@ -49,6 +51,7 @@ pub fn all() -> Vec<Box<dyn Study>> {
         Box::new(EulerMms),
         Box::new(FreeStream),
         Box::new(NsMms),
+        Box::new(Nozzle),
         Box::new(WorkPrecision),
     ]
 }
