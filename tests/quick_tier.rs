@@ -11,7 +11,7 @@ use kinspray_verification::drivers::{
     MeshSpec, ScalarCase, TubeFlux, run_shock_tube, scalar_convergence, shock_tube_cases,
 };
 use kinspray_verification::studies::{
-    AdamsOrder, Advection, BurgersMms, EulerMms, EulerVortex, FreeStream, Nozzle, NsMms, RkOrder, ShockTubes,
+    AdamsOrder, Advection, BurgersMms, EulerMms, EulerVortex, FreeStream, Nozzle, NsExact, NsMms, RkOrder, ShockTubes,
 };
 use kinspray_verification::study::{Study, Tier};
 use std::path::PathBuf;
@@ -33,6 +33,13 @@ fn quick(study: &dyn Study, decreasing: bool) -> Vec<ConvergenceResult> {
 fn pin(test: &str, all: &[ConvergenceResult]) {
     let file = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/reference-errors/quick_tier.json");
     check_pinned(&file, test, all).unwrap_or_else(|e| panic!("{e}"));
+}
+
+/// Exact viscous flows (issue #13): Couette N = 1, Poiseuille N = 2 marched
+/// to their discrete steady states, Becker's shock N = 3, BR1; errors pinned.
+#[test]
+fn ns_exact() {
+    assert_eq!(quick(&NsExact, true).len(), 3 * 4);
 }
 
 /// The choked nozzle (issue #13): inviscid mass flux within 1 % of the 1-D

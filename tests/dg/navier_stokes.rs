@@ -425,61 +425,23 @@ fn poiseuille_flow_is_a_discrete_steady_state_for_degree_four_and_up() {
     }
 }
 
-/// Becker's viscous shock (Becker 1922; the explicit α = 1/2 case of
-/// Trixi.jl's elixir, `navier-stokes-and-shock-capturing.md` §3.3): γ = 5/3,
-/// μ_L = (4/3)μ = 0.225, Pr = 3/4 (so c_p μ_L / k = 1), ρ0 = v_s = 1,
-/// M = √3, p0 = 0.2, l = 2γμ_L/((γ+1)ρ0 v_s) = 0.28125. With y = x − v_s t
-/// and χ = 2e^{y/(2l)}: w = 1 + (1 − √(1 + 2χ²))/(2χ²), ρ = ρ0/w,
-/// u = v_s(1 − w), p = (p0/w)(1 + ½(γ − 1)M²(1 − w²)). SI units with
-/// R = 287.05 J/(kg K) (the profile does not depend on R).
-fn becker(x: &[f64; 1], t: f64) -> [f64; 3] {
-    let (gamma, l, p0, m2) = (5.0 / 3.0, 0.28125, 0.2, 3.0);
-    let y = x[0] - t;
-    let chi = 2.0 * (y / (2.0 * l)).exp();
-    let w = if chi > 1e-6 {
-        1.0 + (1.0 - (1.0 + 2.0 * chi * chi).sqrt()) / (2.0 * chi * chi)
-    } else {
-        0.5 + 0.25 * chi * chi
-    };
-    let rho = 1.0 / w;
-    let u = 1.0 - w;
-    let p = p0 / w * (1.0 + 0.5 * (gamma - 1.0) * m2 * (1.0 - w * w));
-    [rho, rho * u, p / (gamma - 1.0) + 0.5 * rho * u * u]
-}
-
-/// The Becker shock travels at v_s = 1 to t = 0.5 on [−2, 2] (Dirichlet
-/// data from the exact profile): L2 errors converge at N + 1 (within 0.2)
-/// for N = 3, BR1 and LDG, on 16, 32, 64 elements (8 is pre-asymptotic:
-/// pairwise 3.25), finest errors pinned; the post-shock pressure ratio
-/// of the profile is 3.5 (Rankine–Hugoniot at M = √3, γ = 5/3).
+/// The Becker shock (`kinspray_verification::drivers::becker`, the
+/// `ns-exact` study's case) travels at v_s = 1 to t = 0.5 on [−2, 2]
+/// (Dirichlet data from the exact profile): L2 errors converge at N + 1
+/// (within 0.2) for N = 3, BR1 and LDG, on 16, 32, 64 elements (8 is
+/// pre-asymptotic: pairwise 3.25), finest errors pinned; the post-shock
+/// pressure ratio of the profile is 3.5 (Rankine–Hugoniot at M = √3, γ = 5/3).
 #[test]
 fn becker_viscous_shock_converges_at_design_order() {
-    use kinspray::dg::{Dirichlet, Semidiscretization};
-    use kinspray::ode::LowStorageRk;
-    let gas = IdealGas::new(5.0 / 3.0, 287.05).unwrap();
+    use kinspray_verification::drivers::{becker, becker_errors, becker_gas};
     let far = becker(&[-50.0], 0.0);
     let near = becker(&[50.0], 0.0);
-    let e = Euler::<1>::new(gas);
+    let e = Euler::<1>::new(becker_gas());
     let (pl, pr) = (e.primitive(&far).unwrap().pressure, e.primitive(&near).unwrap().pressure);
     assert!((pl / pr - 3.5).abs() < 1e-9, "p2/p1 = {}", pl / pr);
     for scheme in [ViscousScheme::Br1, ViscousScheme::Ldg] {
-        let mut errors = Vec::new();
         let cells = [16, 32, 64];
-        for &n in &cells {
-            let m = CartesianMesh::<1>::new([-2.0], [2.0], [n], [false]).build().unwrap();
-            let space = DgSpace::new(&m, DgParams { degree: 3, parallelism: Parallelism::Serial }).unwrap();
-            let ns = NavierStokes::<1, _>::new(gas, 0.75, ConstantViscosity(0.75 * 0.225)).unwrap();
-            let bcs = BoundaryConditions::new().with_all(m.boundary_tags(), || Dirichlet(becker));
-            let hyp = HyperbolicOperator::new(&space, *ns.euler(), Hllc::default(), WeakForm, bcs.clone()).unwrap();
-            let par = ParabolicOperator::new(&space, ns, scheme, bcs).unwrap();
-            let mut semi = Semidiscretization::from_operator(space, hyp).with_operator(par);
-            let u0 = semi.project(|x| becker(x, 0.0));
-            let dt = semi.max_dt(&u0, 0.0, 0.5).unwrap();
-            let mut y: Vec<f64> = u0.as_flattened().to_vec();
-            LowStorageRk::carpenter_kennedy_rk45(y.len()).integrate(&mut semi, &mut y, 0.0, 0.5, dt, None).unwrap();
-            let (u, _) = y.as_chunks::<3>();
-            errors.push(semi.space().errors(u, 0.5, becker).unwrap().l2[0]);
-        }
+        let errors: Vec<f64> = cells.iter().map(|&n| becker_errors(3, scheme, n).unwrap().0[0]).collect();
         let h: Vec<f64> = cells.iter().map(|&n| 4.0 / n as f64).collect();
         let order = kinspray::verify::least_squares_order(&h, &errors);
         eprintln!("becker {scheme}: order {order:.3}, errors {errors:?}");

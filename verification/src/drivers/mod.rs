@@ -8,6 +8,7 @@ mod dg_scalar;
 mod euler_smooth;
 mod navier_stokes;
 mod nozzle;
+mod ns_exact;
 mod rk_order;
 mod shock_tubes;
 mod work_precision;
@@ -22,6 +23,10 @@ pub use navier_stokes::{NsForm, NsMmsCase, ViscosityKind, ns_mms_convergence};
 pub use nozzle::{
     BACK_PRESSURE_RATIO, CURVATURE, NozzleCase, NozzleRun, PulseOutlet, THROAT, TOTAL_PRESSURE, TOTAL_TEMPERATURE,
     area_mach, choked_mass_flux, nozzle_mesh, outlet_reflection, planar_discharge_coefficient, run_nozzle, wall_height,
+};
+pub use ns_exact::{
+    CHANNEL_HEIGHT, CHANNEL_VELOCITY, ExactFlow, becker, becker_errors, becker_gas, channel_errors, couette,
+    ns_exact_convergence, poiseuille,
 };
 pub use rk_order::{RkMethod, default_steps, rk_convergence, rk_stability_interval};
 pub use shock_tubes::{

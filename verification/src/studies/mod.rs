@@ -9,6 +9,7 @@ mod euler_vortex;
 mod free_stream;
 mod materials;
 mod nozzle;
+mod ns_exact;
 mod ns_mms;
 mod ode_work_precision;
 mod particles_analytic;
@@ -25,6 +26,7 @@ pub use euler_vortex::EulerVortex;
 pub use free_stream::FreeStream;
 pub use materials::Materials;
 pub use nozzle::Nozzle;
+pub use ns_exact::NsExact;
 pub use ns_mms::NsMms;
 pub use ode_work_precision::OdeWorkPrecision;
 pub use particles_analytic::ParticlesAnalytic;
@@ -51,6 +53,7 @@ pub fn all() -> Vec<Box<dyn Study>> {
         Box::new(EulerMms),
         Box::new(FreeStream),
         Box::new(NsMms),
+        Box::new(NsExact),
         Box::new(Nozzle),
         Box::new(WorkPrecision),
     ]

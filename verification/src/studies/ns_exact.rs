@@ -1,0 +1,80 @@
+//! The `ns-exact` study: exact viscous flows (Couette with viscous heating,
+//! plane Poiseuille, Becker's viscous shock), BR1 and LDG, at the degrees
+//! where the exact flow is not in the space (see
+//! [`crate::drivers::ns_exact_convergence`]).
+
+use crate::drivers::{ExactFlow, ns_exact_convergence};
+use crate::study::{Job, Study, Tier};
+use kinspray::dg::ViscousScheme;
+
+/// The `ns-exact` study.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct NsExact;
+
+impl Study for NsExact {
+    fn name(&self) -> &'static str {
+        "ns-exact"
+    }
+    fn description(&self) -> &'static str {
+        "exact viscous flows: Couette with viscous heating, plane Poiseuille (discrete steady states), Becker's viscous shock"
+    }
+    fn intro(&self) -> &'static str {
+        INTRO
+    }
+    fn jobs(&self, tier: Tier) -> Vec<(String, Job)> {
+        jobs(tier.is_quick())
+    }
+}
+
+fn job(flow: ExactFlow, degree: usize, scheme: ViscousScheme, cells: Vec<usize>) -> Job {
+    Box::new(move || ns_exact_convergence(flow, degree, scheme, &cells).map_err(|e| e.to_string()))
+}
+
+fn jobs(quick: bool) -> Vec<(String, Job)> {
+    let schemes: &[ViscousScheme] =
+        if quick { &[ViscousScheme::Br1] } else { &[ViscousScheme::Br1, ViscousScheme::Ldg] };
+    let mut jobs: Vec<(String, Job)> = Vec::new();
+    for &scheme in schemes {
+        // Couette's temperature is quadratic: in the space from N = 2.
+        jobs.push((format!("couette N=1 {scheme}"), job(ExactFlow::Couette, 1, scheme, vec![4, 8, 16])));
+        // Poiseuille's temperature is quartic: in the space from N = 4. LDG's
+        // steady iteration stalls here (see the introduction).
+        let poiseuille: &[usize] = match (quick, scheme) {
+            (_, ViscousScheme::Ldg) => &[],
+            (true, _) => &[2],
+            (false, _) => &[1, 2, 3],
+        };
+        for &p in poiseuille {
+            let cells = if p == 3 { vec![2, 4, 8] } else { vec![4, 8, 16] };
+            jobs.push((format!("poiseuille N={p} {scheme}"), job(ExactFlow::Poiseuille, p, scheme, cells)));
+        }
+        let becker: &[usize] = if quick { &[3] } else { &[1, 2, 3, 4] };
+        for &p in becker {
+            // The coarsest asymptotic levels (N = 3: 8 elements is pre-asymptotic, pairwise 3.25).
+            let cells = match p {
+                1 | 4 => vec![32, 64, 128],
+                _ => vec![16, 32, 64],
+            };
+            jobs.push((format!("becker N={p} {scheme}"), job(ExactFlow::Becker, p, scheme, cells)));
+        }
+    }
+    jobs
+}
+
+const INTRO: &str = "Exact solutions of the compressible Navier–Stokes equations with their own boundary \
+conditions. Couette flow with viscous heating between an isothermal wall at rest and an adiabatic wall moving at \
+U = 50 m/s, and plane Poiseuille flow driven by a body force between isothermal walls (H = 0.1 mm, p = 1000 Pa, \
+T0 = 300 K, μ = 1.8e-5 Pa s, Pr = 0.72, air), each marched from rest to its discrete steady state (local steps, \
+SSP-RK3, residual drop 1e-10) and compared with the exact profile; two periodic elements along the channel, the \
+resolution is the number across. Where the exact flow is in the space (Couette from N = 2, Poiseuille from N = 4) the \
+discrete steady state is exact to round-off (asserted in `tests/dg/navier_stokes.rs`), so the study runs the degrees \
+below. Becker's viscous shock (γ = 5/3, Pr = 3/4, M = √3) travels on [−2, 2] to t = 0.5 with Dirichlet data from the \
+profile (HLLC, weak form, Carpenter–Kennedy RK4(5)). The y-momentum of the channel flows is zero and not a series. \
+Required: L2 ≥ N + 1 − 0.2, L∞(ρ) ≥ N + 1 − 0.5 over the three resolutions; BR1 at odd N converges at order N for \
+diffusion (measured in `tests/dg/parabolic.rs`), so its requirement for the channel flows is N − 0.2 (L∞ N − 0.5); \
+Becker's shock keeps N + 1. Known failures, \
+reported and not hidden: the penalty-free LDG loses about half an order where the exact flow meets Dirichlet data \
+(Couette's momentum and energy at N = 1: 1.5; Becker at N = 2: 2.5–2.9), and its steady iteration does not converge \
+for Poiseuille flow between two isothermal walls (the residual stalls at a drop of 1e-3 for N = 1–3 after 2e6 \
+iterations), so Poiseuille runs with BR1 only. Both point at LDG's boundary treatment without a penalty; Castillo, \
+Cockburn, Perugia & Schötzau (2000, SIAM J. Numer. Anal. 38:1676) analyse LDG with a boundary penalty.";
