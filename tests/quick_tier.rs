@@ -46,17 +46,19 @@ fn ns_exact() {
 /// choked value on both meshes and closer to the corrected (planar throat)
 /// value on the finer one, converged, the mass imbalance below 1e-6 of the
 /// flux; local steps cheaper than global ones; the outlet reflections as the
-/// page explains them (the fully imposed back pressure reflects, |R| > 0.95;
-/// the characteristic far field does not, |R| < 1e-5).
+/// page explains them (the fully imposed back pressure reflects with
+/// R = −1 ± 0.05; the characteristic far field does not, |R| < 1e-5).
 #[test]
 fn nozzle() {
     let out = Nozzle.run(Tier::Quick).unwrap_or_else(|e| panic!("{e}"));
     let rows = |kind: &'static str| out.json_rows.iter().filter(move |r| r["kind"] == kind);
     let flux: Vec<_> = rows("mass-flux").collect();
     assert_eq!(flux.len(), 2);
-    for r in &flux {
+    // Within 0.3 % of the 1-D value on 14 x 4 elements (measured 0.26 %)
+    // and 0.15 % on 28 x 8 (0.13 %): the planar correction is 0.107 %.
+    for (r, bound) in flux.iter().zip([3e-3, 1.5e-3]) {
         assert!(r["converged"].as_bool().unwrap(), "{r}");
-        assert!(r["relative_error"].as_f64().unwrap().abs() < 1e-2, "{r}");
+        assert!(r["relative_error"].as_f64().unwrap().abs() < bound, "{r}");
     }
     let corrected = |r: &serde_json::Value| r["corrected_error"].as_f64().unwrap().abs();
     assert!(corrected(flux[1]) < 0.5 * corrected(flux[0]), "{} then {}", flux[0], flux[1]);
@@ -64,13 +66,14 @@ fn nozzle() {
         assert!(r["imbalance"].as_f64().unwrap().abs() < 1e-6, "{r}");
     }
     let cost: Vec<_> = rows("steady-cost").collect();
+    assert!(cost.iter().all(|r| r["converged"].as_bool().unwrap()), "{cost:?}");
     assert!(cost[0]["lts"].as_bool().unwrap() && cost[0]["iterations"].as_u64() < cost[1]["iterations"].as_u64());
     for r in rows("reflection") {
         let a = r["reflected_amplitude"].as_f64().unwrap();
         match r["outlet"].as_str().unwrap() {
-            "pressure-outlet" => assert!(a > 0.95, "{r}"),
-            "far-field" => assert!(a < 1e-5, "{r}"),
-            _ => assert!(a < 1e-2, "{r}"),
+            "pressure-outlet" => assert!((a + 1.0).abs() < 0.05, "{r}"),
+            "far-field" => assert!(a.abs() < 1e-5, "{r}"),
+            _ => assert!(a.abs() < 1e-2, "{r}"),
         }
     }
 }

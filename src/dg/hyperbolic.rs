@@ -410,12 +410,14 @@ where
     }
 
     /// The boundary numerical fluxes $\mathbf F^*\cdot\mathbf n\,s$ of the last evaluation.
-    fn add_boundary_flux(&self, space: &DgSpace<D>, out: &mut [[f64; NV]]) {
+    fn add_boundary_flux(&self, space: &DgSpace<D>, out: &mut [[f64; NV]]) -> Result<(), DgError> {
+        space.check_boundary_len(out.len())?;
         let start = space.n_interior * space.nodes_per_face();
         for (o, f) in out.iter_mut().zip(&self.face_flux[start..]) {
             for k in 0..NV {
                 o[k] += f[k];
             }
         }
+        Ok(())
     }
 }

@@ -63,8 +63,15 @@ pub trait SpatialOperator<const D: usize, const NV: usize>: Send {
     /// flux $\mathbf F^*\cdot\mathbf n$ for a hyperbolic operator,
     /// $-(\mathbf F^v\cdot\mathbf n)^*$ for a viscous one; the
     /// semidiscretization sums them into [`crate::dg::diagnostics::BoundaryFluxes`].
-    /// Default: nothing (an operator without boundary terms, e.g. a source).
-    fn add_boundary_flux(&self, _space: &DgSpace<D>, _out: &mut [[f64; NV]]) {}
+    /// An error if `out` has another length.
+    ///
+    /// Default: nothing, which is right only for an operator without boundary
+    /// terms (a source, a volume-only term). **An operator with boundary terms
+    /// must override it**, or the boundary fluxes miss its part and no longer
+    /// balance the change of the totals.
+    fn add_boundary_flux(&self, space: &DgSpace<D>, out: &mut [[f64; NV]]) -> Result<(), DgError> {
+        space.check_boundary_len(out.len())
+    }
 }
 
 /// A limiter applied to every Runge–Kutta stage state and step result.

@@ -147,11 +147,12 @@ impl<const D: usize, const NV: usize, H: SpatialOperator<D, NV>> Semidiscretizat
 
     /// Adds every operator's outward boundary flux of its last evaluation
     /// ([`SpatialOperator::add_boundary_flux`]) into `out`.
-    pub(crate) fn add_boundary_flux(&self, out: &mut [[f64; NV]]) {
-        self.first.add_boundary_flux(&self.space, out);
+    pub(crate) fn add_boundary_flux(&self, out: &mut [[f64; NV]]) -> Result<(), DgError> {
+        self.first.add_boundary_flux(&self.space, out)?;
         for op in &self.added {
-            op.add_boundary_flux(&self.space, out);
+            op.add_boundary_flux(&self.space, out)?;
         }
+        Ok(())
     }
 
     /// Applies every stage limiter to `u` at time `t`, in order.

@@ -255,6 +255,13 @@ impl<const D: usize> DgSpace<D> {
         if got == expected { Ok(()) } else { Err(DgError::SizeMismatch { what, expected, got }) }
     }
 
+    /// A slice of one value per boundary face node
+    /// (`n_boundary_faces() * nodes_per_face()`), or [`DgError::SizeMismatch`].
+    pub fn check_boundary_len(&self, got: usize) -> Result<(), DgError> {
+        let expected = self.n_boundary_faces() * self.nodes_per_face();
+        if got == expected { Ok(()) } else { Err(DgError::SizeMismatch { what: "boundary face nodes", expected, got }) }
+    }
+
     /// A slice of one value per element, or [`DgError::SizeMismatch`].
     pub fn check_elements(&self, what: &'static str, got: usize) -> Result<(), DgError> {
         let expected = self.n_elements;

@@ -38,8 +38,13 @@ fn non_negative<T: Real>(quantity: &'static str, v: T) -> Result<(), GasError> {
     }
 }
 
-/// Mean free path $\lambda = (\mu / p)\sqrt{\pi R T / 2}$ (m), the
-/// Chapman–Enskog hard-sphere relation (e.g. Bird, *Molecular Gas Dynamics*, 1994, eq. 4.52);
+/// Mean free path $\lambda = (\mu / p)\sqrt{\pi R T / 2}$ (m): the simple
+/// kinetic-theory relation $\mu = \tfrac12\rho\bar c\lambda$ with
+/// $\bar c = \sqrt{8RT/\pi}$, the definition the slip (Cunningham)
+/// correlations use (Jennings 1988, J. Aerosol Sci. 19:159; Allen & Raabe
+/// 1985). The Chapman–Enskog hard-sphere value (Bird, *Molecular Gas
+/// Dynamics*, 1994, ch. 4: $\tfrac{16}{5}\mu/(\rho\sqrt{2\pi RT})$) is
+/// $16/(5\pi) = 1.0186$ times this;
 /// $\mu$, $p$, $R$ and $T$ positive and finite.
 pub fn mean_free_path<T: Real>(mu: T, p: T, r_gas: f64, t: T) -> Result<T, GasError> {
     positive("viscosity (Pa s)", mu)?;

@@ -40,6 +40,7 @@ fn boundary_node_areas_sum_to_the_boundary_size() {
         assert!((area - 2.0 * H).abs() < 1e-14 * H, "{tag}: {area:e}");
     }
     assert!(matches!(f.total("x-"), Err(DgError::UnknownBoundaryTag { .. })));
+    assert!(matches!(f.points_of("nowhere"), Err(DgError::UnknownBoundaryTag { .. })));
     let m = CartesianMesh::<3>::new([0.0; 3], [1.0, 2.0, 3.0], [2, 2, 2], [false; 3]).build().unwrap();
     let space = DgSpace::new(&m, DgParams { degree: 2, parallelism: Parallelism::Serial }).unwrap();
     let zero = vec![[0.0; 1]; space.n_boundary_faces() * space.nodes_per_face()];
@@ -51,10 +52,23 @@ fn boundary_node_areas_sum_to_the_boundary_size() {
     assert!(matches!(BoundaryFluxes::from_scaled(&space, &zero[1..]), Err(DgError::SizeMismatch { .. })));
 }
 
+/// |∫du| + |∫G| scales: the round-off of the balance is relative to the
+/// sum of the magnitudes that cancel in it.
+fn balance_scales<const D: usize, const NV: usize>(
+    space: &DgSpace<D>,
+    du: &[[f64; NV]],
+    f: &BoundaryFluxes<D, NV>,
+) -> [f64; NV] {
+    let abs: Vec<[f64; NV]> = du.iter().map(|d| d.map(f64::abs)).collect();
+    let volume = space.integral(&abs).unwrap();
+    std::array::from_fn(|k| volume[k] + f.points().iter().map(|p| p.flux[k].abs() * p.area).sum::<f64>())
+}
+
 /// Discrete conservation: d/dt of the total of every variable equals minus
-/// the net outward boundary flux to round-off, for a state far from steady
-/// (Couette plus a smooth disturbance), with the viscous and inviscid
-/// boundary terms both in play, on a perturbed mesh.
+/// the net outward boundary flux to round-off (1e-13 of the magnitudes that
+/// cancel), for a state far from steady (Couette plus a smooth
+/// disturbance), with the viscous and inviscid boundary terms both in play,
+/// on a perturbed mesh; and in 3-D for Euler through inflow and outflow.
 #[test]
 fn boundary_fluxes_balance_the_change_of_the_totals() {
     for perturbed in [false, true] {
@@ -71,21 +85,40 @@ fn boundary_fluxes_balance_the_change_of_the_totals() {
         let mut du = vec![[0.0; 4]; u.len()];
         semi.rhs(&u, 0.0, &mut du).unwrap();
         let change = semi.space().integral(&du).unwrap();
-        let net = f.net();
-        // Scales: the total momentum flux through a wall ~ p·2H = 0.2 N/m,
-        // the energy change ~ the viscous work; round-off is ~1e-15 of the
-        // largest term per node times the node count.
-        let scale = [1e-12, 0.2, 0.2, 0.2 * U];
+        let (net, scale) = (f.net(), balance_scales(semi.space(), &du, &f));
         for k in 0..4 {
-            assert!(
-                (change[k] + net[k]).abs() < 1e-12 * scale[k].max(1.0),
-                "{perturbed} {k}: {} vs {}",
-                change[k],
-                -net[k]
-            );
+            assert!((change[k] + net[k]).abs() < 1e-13 * scale[k], "{perturbed} {k}: {} vs {}", change[k], -net[k]);
         }
-        assert!(net[2].abs() > 1e-3, "the test state is far from steady: {net:?}");
+        assert!(net[2].abs() > 1e-3 && change[3].abs() > 1e-3 * scale[3], "far from steady: {net:?}");
     }
+    // 3-D Euler, a disturbed stream through Dirichlet inflow and outflow.
+    let m = CartesianMesh::<3>::new([0.0; 3], [1.0, 0.5, 0.5], [3, 2, 2], [false, true, true]).build().unwrap();
+    let mut m = m;
+    m.perturb(0.15, 3).unwrap();
+    let space = DgSpace::new(&m, DgParams { degree: 2, parallelism: Parallelism::Serial }).unwrap();
+    let euler = Euler::<3>::new(IdealGas::AIR);
+    let stream = move |x: &[f64; 3]| -> [f64; 5] {
+        euler.conservative(&Primitive {
+            density: 1.2 * (1.0 + 0.1 * (3.0 * x[0]).sin() * (5.0 * x[1]).cos()),
+            velocity: [100.0, 10.0 * (2.0 * x[2]).sin(), 5.0],
+            pressure: 1e5 * (1.0 + 0.02 * (4.0 * x[0] + x[2]).cos()),
+        })
+    };
+    let bcs = BoundaryConditions::new()
+        .with("x-", Dirichlet(move |x: &[f64; 3], _| stream(x)))
+        .with("x+", Dirichlet(move |x: &[f64; 3], _| stream(&[x[0] + 0.1, x[1], x[2]])));
+    let hyp = HyperbolicOperator::new(&space, euler, Hllc::default(), WeakForm, bcs).unwrap();
+    let u = space.project(stream);
+    let mut semi = Semidiscretization::from_operator(space, hyp);
+    let f = semi.boundary_fluxes(&u, 0.0).unwrap();
+    let mut du = vec![[0.0; 5]; u.len()];
+    semi.rhs(&u, 0.0, &mut du).unwrap();
+    let change = semi.space().integral(&du).unwrap();
+    let (net, scale) = (f.net(), balance_scales(semi.space(), &du, &f));
+    for k in 0..5 {
+        assert!((change[k] + net[k]).abs() < 1e-13 * scale[k], "3-D {k}: {} vs {}", change[k], -net[k]);
+    }
+    assert!(change[0].abs() > 1e-6 * scale[0], "the 3-D state is not steady: {change:?}");
 }
 
 /// On the exact Couette state (in the space for N ≥ 2) the wall stresses
@@ -145,59 +178,157 @@ fn mass_flux_of_a_uniform_stream() {
     assert!(net.iter().zip(&scale).all(|(n, e)| n.abs() < 1e-15 * e * 100.0), "{net:?}");
 }
 
-/// The nodal fields against their formulas for a flow with linear density,
-/// velocity and temperature (so the lifted gradients are exact), Keyes'
-/// viscosity at 40–60 K; evaluated through the sampler; bad input refused.
+/// Linear ρ, v and T (so the lifted gradients are exact): ρ = r0 + r·x,
+/// v_k = v0_k + V_k·x, T = t0 + τ·x.
+#[derive(Clone, Copy)]
+struct Linear {
+    r0: f64,
+    r: [f64; 2],
+    v0: [f64; 2],
+    v: [[f64; 2]; 2],
+    t0: f64,
+    tau: [f64; 2],
+}
+
+impl Linear {
+    fn prim(&self, x: &[f64; 2]) -> (f64, [f64; 2], f64) {
+        let dot = |a: &[f64; 2]| a[0] * x[0] + a[1] * x[1];
+        (self.r0 + dot(&self.r), std::array::from_fn(|k| self.v0[k] + dot(&self.v[k])), self.t0 + dot(&self.tau))
+    }
+    fn state(&self, x: &[f64; 2]) -> [f64; 4] {
+        let (rho, v, t) = self.prim(x);
+        prim(rho, v, rho * IdealGas::AIR.gas_constant() * t)
+    }
+    /// The expected fields at `x` from the analytic gradients.
+    fn expected(&self, x: &[f64; 2], length: f64) -> [f64; 8] {
+        let gas = IdealGas::AIR;
+        let (r, gamma) = (gas.gas_constant(), gas.gamma());
+        let (rho, v, t) = self.prim(x);
+        let p = rho * r * t;
+        let a = (gamma * r * t).sqrt();
+        let speed = (v[0] * v[0] + v[1] * v[1]).sqrt();
+        let mu = kinspray::gas::ViscosityLaw::viscosity(&Keyes::AIR, t).unwrap();
+        let lambda = mean_free_path(mu, p, r, t).unwrap();
+        let norm = |g: [f64; 2]| (g[0] * g[0] + g[1] * g[1]).sqrt();
+        // grad |v| = (v_k dv_k/dx_d) / |v|; at rest the Frobenius norm of grad v.
+        let speed_gradient = if speed > 0.0 {
+            norm(std::array::from_fn(|d| (v[0] * self.v[0][d] + v[1] * self.v[1][d]) / speed))
+        } else {
+            (self.v.iter().flatten().map(|g| g * g).sum::<f64>()).sqrt()
+        };
+        let kn_gl = lambda * (norm(self.r) / rho).max(norm(self.tau) / t).max(speed_gradient / speed.max(a));
+        let c_mean = (8.0 * r * t / std::f64::consts::PI).sqrt();
+        let bird = lambda * (v[0] * self.r[0] + v[1] * self.r[1]).abs() / (c_mean * rho);
+        [p, t, speed / a, mu, lambda, lambda / length, kn_gl, bird]
+    }
+}
+
+/// The nodal fields against their formulas at every node, for linear
+/// fields in which each term of the gradient-length Knudsen number
+/// dominates in turn (density, temperature, speed, and a flow at rest on a
+/// line, where the speed gradient is the Frobenius norm), with both velocity
+/// components and a density gradient across the flow (so a transposed
+/// gradient in Bird's parameter shows); Keyes' viscosity at 30–70 K; the
+/// sampler interpolates them; bad input refused.
 #[test]
 fn flow_fields_follow_their_formulas() {
-    let gas = IdealGas::AIR;
-    let (r, gamma) = (gas.gas_constant(), gas.gamma());
-    let field = move |x: &[f64; 2]| {
-        let (rho, vx, t) = (1e-3 * (1.0 + x[0]), 300.0 + 200.0 * x[1], 40.0 + 20.0 * x[0]);
-        prim(rho, [vx, 0.0], rho * r * t)
-    };
+    let cases = [
+        // density dominates
+        Linear {
+            r0: 1e-3,
+            r: [1e-3, 4e-4],
+            v0: [300.0, 50.0],
+            v: [[0.0, 200.0], [80.0, 0.0]],
+            t0: 40.0,
+            tau: [20.0, 5.0],
+        },
+        // temperature dominates
+        Linear {
+            r0: 1e-3,
+            r: [1e-5, 2e-5],
+            v0: [300.0, 50.0],
+            v: [[10.0, 20.0], [5.0, 0.0]],
+            t0: 40.0,
+            tau: [30.0, 10.0],
+        },
+        // speed dominates
+        Linear {
+            r0: 1e-3,
+            r: [1e-5, 3e-5],
+            v0: [300.0, 100.0],
+            v: [[500.0, 2000.0], [1000.0, 0.0]],
+            t0: 40.0,
+            tau: [1.0, 2.0],
+        },
+        // at rest on x = 0.5 (a line of element-boundary nodes)
+        Linear {
+            r0: 1e-3,
+            r: [1e-5, 1e-5],
+            v0: [-1000.0, 0.0],
+            v: [[2000.0, 0.0], [0.0, 0.0]],
+            t0: 40.0,
+            tau: [1.0, 1.0],
+        },
+    ];
     let m = CartesianMesh::<2>::new([0.0, 0.0], [1.0, 1.0], [4, 4], [false, false]).build().unwrap();
     let space = DgSpace::new(&m, DgParams { degree: 2, parallelism: Parallelism::Serial }).unwrap();
-    let ns = NavierStokes::<2, _>::new(gas, PR, Keyes::AIR).unwrap();
-    let bcs = BoundaryConditions::new().with_all(space.boundary_tags(), || Dirichlet(move |x: &[f64; 2], _| field(x)));
-    let u = space.project(field);
+    let ns = NavierStokes::<2, _>::new(IdealGas::AIR, PR, Keyes::AIR).unwrap();
     let length = 2e-3;
-    let ff = FlowFields::compute(&space, &ns, bcs.clone(), &u, 0.0, length).unwrap();
-    let sampler = Sampler::new(&space);
-    let nodal = ff.nodal();
-    let x = [0.3, 0.7];
-    let at = sampler.sample(&nodal, &x).unwrap().unwrap();
-    let (rho, vx, t): (f64, f64, f64) = (1e-3 * 1.3, 300.0 + 140.0, 40.0 + 6.0);
-    let p = rho * r * t;
-    let a = (gamma * r * t).sqrt();
-    let mu = kinspray::gas::ViscosityLaw::viscosity(&Keyes::AIR, t).unwrap();
-    let lambda = mean_free_path(mu, p, r, t).unwrap();
-    // |grad rho|/rho = 1/1.3, |grad T|/T = 20/46, |grad |v|| / |v| = 200/440.
-    let kn_gl = lambda * (1.0f64 / 1.3).max(20.0 / 46.0).max(200.0 / 440.0);
-    let bird = lambda * (vx * 1e-3).abs() / ((8.0 * r * t / std::f64::consts::PI).sqrt() * rho);
-    let expected = [p, t, vx / a, mu, lambda, lambda / length, kn_gl, bird];
-    for k in 0..8 {
-        // Quadratic interpolation of non-polynomial fields (p, μ, λ) between the nodes.
-        assert!(
-            (at[k] - expected[k]).abs() < 2e-3 * expected[k].abs(),
-            "{}: {} vs {}",
-            FLOW_FIELD_NAMES[k],
-            at[k],
-            expected[k]
-        );
+    let mut dominant = [0usize; 3];
+    for (c, case) in cases.iter().enumerate() {
+        let case = *case;
+        let bcs = BoundaryConditions::new()
+            .with_all(space.boundary_tags(), || Dirichlet(move |x: &[f64; 2], _| case.state(x)));
+        let u = space.project(|x| case.state(x));
+        let ff = FlowFields::compute(&space, &ns, bcs, &u, 0.0, length).unwrap();
+        let nodal = ff.nodal();
+        let mut at_rest = 0;
+        for (i, x) in space.node_coordinates().iter().enumerate() {
+            let e = case.expected(x, length);
+            for k in 0..8 {
+                let tol = 1e-9 * e[k].abs() + 1e-300;
+                assert!(
+                    (nodal[i][k] - e[k]).abs() <= tol,
+                    "case {c}, node {i}, {}: {} vs {}",
+                    FLOW_FIELD_NAMES[k],
+                    nodal[i][k],
+                    e[k]
+                );
+            }
+            let (rho, v, t) = case.prim(x);
+            let (r, tau) = (case.r, case.tau);
+            let terms =
+                [(r[0] * r[0] + r[1] * r[1]).sqrt() / rho, (tau[0] * tau[0] + tau[1] * tau[1]).sqrt() / t, e[6] / e[4]];
+            if terms[2] > terms[0].max(terms[1]) {
+                dominant[2] += 1;
+            } else if terms[1] > terms[0] {
+                dominant[1] += 1;
+            } else {
+                dominant[0] += 1;
+            }
+            if v == [0.0, 0.0] {
+                at_rest += 1;
+            }
+        }
+        if c == 3 {
+            assert!(at_rest > 0, "no node at rest");
+        }
+        // The sampler interpolates the nodal fields (quadratic interpolation
+        // of non-polynomial fields: 2e-3 between the nodes).
+        let sampler = Sampler::new(&space);
+        let x = [0.3, 0.7];
+        let at = sampler.sample(&nodal, &x).unwrap().unwrap();
+        let e = case.expected(&x, length);
+        for k in [0, 1, 3, 4, 5] {
+            assert!((at[k] - e[k]).abs() < 2e-3 * e[k].abs(), "case {c} at {x:?}: {}", FLOW_FIELD_NAMES[k]);
+        }
     }
-    // At the nodes the formulas hold to round-off.
-    let node = 7;
-    let xi = space.node_coordinates()[node];
-    let ti = 40.0 + 20.0 * xi[0];
-    assert!((ff.column("temperature").unwrap()[node] - ti).abs() < 1e-12 * ti);
-    let b = ff.column("bird_breakdown").unwrap()[node];
-    let (ri, vi) = (1e-3 * (1.0 + xi[0]), 300.0 + 200.0 * xi[1]);
-    let mui = kinspray::gas::ViscosityLaw::viscosity(&Keyes::AIR, ti).unwrap();
-    let li = mean_free_path(mui, ri * r * ti, r, ti).unwrap();
-    let bi = li * vi * 1e-3 / ((8.0 * r * ti / std::f64::consts::PI).sqrt() * ri);
-    assert!((b - bi).abs() < 1e-9 * bi, "{b} vs {bi}");
-    assert!(ff.column("nonsense").is_none());
+    assert!(dominant.iter().all(|&d| d > 0), "every Kn_GL term dominates somewhere: {dominant:?}");
+    let case = cases[0];
+    let bcs =
+        BoundaryConditions::new().with_all(space.boundary_tags(), || Dirichlet(move |x: &[f64; 2], _| case.state(x)));
+    let u = space.project(|x| case.state(x));
+    assert!(FlowFields::compute(&space, &ns, bcs.clone(), &u, 0.0, length).unwrap().column("nonsense").is_none());
     for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         let e = FlowFields::compute(&space, &ns, bcs.clone(), &u, 0.0, bad).unwrap_err();
         assert!(matches!(e, DgError::InvalidParameter { field: "reference_length", .. }), "{e}");
@@ -208,5 +339,21 @@ fn flow_fields_follow_their_formulas() {
         FlowFields::compute(&space, &ns, bcs.clone(), &bad_u, 0.0, length),
         Err(DgError::InvalidState { element: 0, node: 5, .. })
     ));
-    assert!(matches!(FlowFields::compute(&space, &ns, bcs, &u[1..], 0.0, length), Err(DgError::SizeMismatch { .. })));
+    assert!(matches!(
+        FlowFields::compute(&space, &ns, bcs.clone(), &u[1..], 0.0, length),
+        Err(DgError::SizeMismatch { .. })
+    ));
+    // A missing boundary condition and degree 0 (a law with other than D + 2
+    // variables does not compile: `Euler` asserts it).
+    let partial = BoundaryConditions::new().with("x-", Dirichlet(move |x: &[f64; 2], _| case.state(x)));
+    assert!(matches!(
+        FlowFields::compute(&space, &ns, partial, &u, 0.0, length),
+        Err(DgError::MissingBoundaryCondition { .. })
+    ));
+    let fv = DgSpace::new(&m, DgParams { degree: 0, parallelism: Parallelism::Serial }).unwrap();
+    let u0 = fv.project(|x| case.state(x));
+    assert!(matches!(
+        FlowFields::compute(&fv, &ns, bcs, &u0, 0.0, length),
+        Err(DgError::InvalidParameter { field: "degree", .. })
+    ));
 }

@@ -50,8 +50,11 @@ pub struct WallStress<const D: usize> {
 }
 
 impl<const D: usize> WallStress<D> {
-    /// The heat flux into a wall moving at `wall_velocity` (m/s):
-    /// the energy flux minus the work of the traction, $\mathbf t\cdot\mathbf v_w$.
+    /// The heat flux into a wall moving at `wall_velocity` (m/s), tangential
+    /// to the wall: the energy flux minus the work of the traction,
+    /// $\mathbf t\cdot\mathbf v_w$. (A wall velocity with a normal
+    /// component would also carry $(\rho E + p)\,\mathbf v_w\cdot\mathbf n$,
+    /// which this does not remove.)
     pub fn heat_flux(&self, wall_velocity: &[f64; D]) -> f64 {
         self.energy_flux - (0..D).map(|d| self.traction[d] * wall_velocity[d]).sum::<f64>()
     }
@@ -63,10 +66,7 @@ impl<const D: usize, const NV: usize> BoundaryFluxes<D, NV> {
     /// leaves them); an error if `scaled` has another length.
     pub fn from_scaled(space: &DgSpace<D>, scaled: &[[f64; NV]]) -> Result<Self, DgError> {
         let fl = space.nodes_per_face();
-        let expected = space.n_boundary_faces() * fl;
-        if scaled.len() != expected {
-            return Err(DgError::SizeMismatch { what: "boundary fluxes", expected, got: scaled.len() });
-        }
+        space.check_boundary_len(scaled.len())?;
         let weights = super::face_weights(space);
         let g = &space.geometry;
         let tags = space.boundary_tags().to_vec();
@@ -166,7 +166,7 @@ impl<const D: usize, const NV: usize, H: SpatialOperator<D, NV>> Semidiscretizat
         self.rhs(u, t, &mut du)?;
         let space = self.space();
         let mut scaled = vec![[0.0; NV]; space.n_boundary_faces() * space.nodes_per_face()];
-        self.add_boundary_flux(&mut scaled);
+        self.add_boundary_flux(&mut scaled)?;
         BoundaryFluxes::from_scaled(self.space(), &scaled)
     }
 }

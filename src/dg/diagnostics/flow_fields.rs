@@ -42,9 +42,12 @@ pub const FLOW_FIELD_NAMES: [&str; 8] = [
 /// (The two breakdown thresholds are the values usually quoted with these
 /// definitions; they are guides, not part of the computation.)
 ///
-/// The gradients are the lifted gradients of the BR1 operator with the
-/// run's boundary conditions (so they are those the viscous terms see);
-/// degree 0 has none and is refused.
+/// The gradients are the lifted gradients of a BR1 operator with the run's
+/// boundary conditions: those a BR1 viscous operator sees (an LDG or
+/// inviscid run's own lifting differs by the face values); degree 0 has none
+/// and is refused. Where the flow is at rest ($|\mathbf v| = 0$) the speed
+/// gradient $|\nabla|\mathbf v||$ is replaced by the Frobenius norm of
+/// $\nabla\mathbf v$ (the speed has no gradient direction there).
 #[derive(Clone, Debug)]
 pub struct FlowFields {
     columns: Vec<Vec<f64>>,
@@ -69,12 +72,6 @@ impl FlowFields {
             return Err(DgError::InvalidParameter {
                 field: "reference_length",
                 reason: format!("{reference_length:e} m: must be positive and finite"),
-            });
-        }
-        if NV != D + 2 {
-            return Err(DgError::InvalidParameter {
-                field: "variables",
-                reason: format!("flow fields need the {} Navier-Stokes variables, got {NV}", D + 2),
             });
         }
         space.check_len("u", u.len())?;

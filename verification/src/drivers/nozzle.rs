@@ -14,9 +14,12 @@
 //! the AD process (`ad-process.md`), back pressure $0.1\,p_0$, just below the
 //! isentropic exit pressure: the exit is supersonic in the core, and the
 //! subsonic part of a boundary layer meets nearly its own pressure. The mesh maps the unit square onto the half nozzle
-//! (straight-sided elements whose vertices lie on the wall: the wall chord
-//! error is $\Delta x^2/(8R_c)$, below $10^{-4}h^*$ on the meshes used); the
-//! viscous meshes cluster elements toward the wall. Inviscid runs have slip
+//! (straight-sided elements whose vertices lie on the wall, one vertex at the
+//! throat: between vertices the chord lies outside the wall by at most its
+//! sagitta $\Delta x^2/(8R_c)$, $6\cdot10^{-3}$, $1.6\cdot10^{-3}$ and $4\cdot10^{-4}\,h^*$
+//! on 14, 28 and 56 elements along — a second-order geometry error that
+//! limits the observed convergence of the mass flux); the viscous meshes
+//! cluster elements toward the wall (the wall cells 0.15 of a uniform one). Inviscid runs have slip
 //! walls; viscous runs an adiabatic no-slip wall (Sutherland's viscosity,
 //! Pr = 0.72; throat Reynolds number $\rho^*a^*h^*/\mu^* \approx 2000$). The
 //! start is the quasi-1-D isentropic solution. HLLC with Ranocha's split form,
@@ -37,8 +40,8 @@
 //! pulse of amplitude $10^{-3}p$ and width 5 mm (an exact simple wave:
 //! isentropic, with the base stream's $u - 2c/(\gamma-1)$) from the far field at the inlet into a
 //! [`PressureOutlet`] at the same pressure. After the pulse has left, the
-//! largest $|p - p_b|$ in the domain over the incident amplitude is the
-//! reflection coefficient.
+//! extremum of $p - p_b$ in the domain (largest magnitude, with its sign)
+//! over the incident amplitude is the reflection coefficient.
 
 use super::dg_scalar::integrate_ck45;
 use kinspray::dg::boundary_conditions::{FarField, NoSlipWall, PressureOutlet, SlipWall, TotalInflow};
@@ -84,8 +87,15 @@ pub fn planar_discharge_coefficient(gamma: f64, r: f64) -> f64 {
 }
 
 /// The isentropic Mach number of the area ratio `ratio` ≥ 1 on the subsonic
-/// or supersonic branch (bisection to round-off).
-pub fn area_mach(gamma: f64, ratio: f64, supersonic: bool) -> f64 {
+/// or supersonic branch (bisection to round-off); an error for γ ≤ 1, a
+/// ratio below 1 or not finite.
+pub fn area_mach(gamma: f64, ratio: f64, supersonic: bool) -> Result<f64, String> {
+    if !(gamma > 1.0 && gamma.is_finite()) {
+        return Err(format!("gamma = {gamma}: must exceed 1"));
+    }
+    if !(ratio >= 1.0 && ratio.is_finite()) {
+        return Err(format!("area ratio {ratio}: must be at least 1 and finite"));
+    }
     let f = |m: f64| {
         let e = (gamma + 1.0) / (2.0 * (gamma - 1.0));
         (2.0 / (gamma + 1.0) * (1.0 + 0.5 * (gamma - 1.0) * m * m)).powf(e) / m - ratio
@@ -100,7 +110,7 @@ pub fn area_mach(gamma: f64, ratio: f64, supersonic: bool) -> f64 {
             lo = mid;
         }
     }
-    0.5 * (lo + hi)
+    Ok(0.5 * (lo + hi))
 }
 
 /// One nozzle run.
@@ -173,7 +183,9 @@ pub fn nozzle_mesh(cells: [usize; 2], cluster: f64) -> Result<UnstructuredMesh<2
         CartesianMesh::<2>::new([0.0, 0.0], [1.0, 1.0], cells, [false, false]).build().map_err(|e| e.to_string())?;
     m.map_vertices(|[xi, eta]| {
         let x = THROAT * (-CONVERGING + xi * (CONVERGING + DIVERGING));
-        let s = if cluster > 0.0 { 1.0 - (cluster * (1.0 - eta)).tanh() / cluster.tanh() } else { eta };
+        // s(1) = 1 with ds/dη = c(1 − tanh² c)/tanh c at the wall: cells
+        // there are that fraction of a uniform cell (0.15 at c = 2).
+        let s = if cluster > 0.0 { (cluster * eta).tanh() / cluster.tanh() } else { eta };
         [x, s * wall_height(x)]
     })
     .map_err(|e| e.to_string())
@@ -182,10 +194,11 @@ pub fn nozzle_mesh(cells: [usize; 2], cluster: f64) -> Result<UnstructuredMesh<2
 /// The quasi-1-D isentropic state at `x` (subsonic upstream of the throat,
 /// supersonic downstream), the velocity along the local streamline slope.
 fn quasi_one_dimensional(euler: &Euler<2>, x: &[f64; 2]) -> [f64; 4] {
+    // The wall is at least the throat height and γ = 1.4: always in range.
     let gas = euler.gas();
     let g = gas.gamma();
     let h = wall_height(x[0]);
-    let m = area_mach(g, h / THROAT, x[0] > 0.0);
+    let m = area_mach(g, (h / THROAT).max(1.0), x[0] > 0.0).expect("ratio >= 1, gamma > 1");
     let t = TOTAL_TEMPERATURE / gas.total_temperature_ratio(m);
     let p = TOTAL_PRESSURE / gas.total_pressure_ratio(m);
     let rho = p / (gas.gas_constant() * t);
@@ -269,7 +282,7 @@ impl PulseOutlet {
     }
 }
 
-/// The reflection coefficient (reflected over incident pressure amplitude)
+/// The signed reflection coefficient (reflected over incident pressure amplitude)
 /// of `outlet` for the acoustic pulse (see the module documentation) at
 /// `degree` on `cells` elements.
 pub fn outlet_reflection(outlet: PulseOutlet, degree: usize, cells: usize) -> Result<f64, String> {
@@ -304,6 +317,10 @@ pub fn outlet_reflection(outlet: PulseOutlet, degree: usize, cells: usize) -> Re
     let t_end = (PULSE_LENGTH - PULSE_CENTRE + 4.0 * PULSE_WIDTH) / (u0 + c0);
     let dt = 0.5 * semi.max_dt(&u0_nodes, 0.0, 1.0).map_err(s)?;
     let y = integrate_ck45(&mut semi, &u0_nodes, t_end, dt).map_err(s)?;
-    let reflected = y.chunks(3).map(|c| (euler.pressure(&[c[0], c[1], c[2]]) - p0).abs()).fold(0.0, f64::max);
+    // The signed extremum of p − p_b: the reflected wave's amplitude with its sign.
+    let reflected = y
+        .chunks(3)
+        .map(|c| euler.pressure(&[c[0], c[1], c[2]]) - p0)
+        .fold(0.0, |a: f64, d| if d.abs() > a.abs() { d } else { a });
     Ok(reflected / (PULSE_AMPLITUDE * p0))
 }

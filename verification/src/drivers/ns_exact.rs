@@ -26,7 +26,8 @@
 //! Where the exact flow is in the space (Couette for N ≥ 2, Poiseuille for
 //! N ≥ 4) the discrete steady state is exact to round-off (the tests in
 //! `tests/dg/navier_stokes.rs` check that); the study reports the degrees
-//! below, where the error must converge at N + 1.
+//! below, where the error must converge at N + 1 (at order N for BR1 at odd
+//! N on the channel flows, see [`ns_exact_convergence`]).
 
 use super::dg_scalar::integrate_ck45;
 use super::euler_smooth::SmoothSeries;

@@ -107,19 +107,27 @@ fn nozzle_study(quick: bool) -> Result<StudyOutput, String> {
     let n2: Vec<&NozzleRun> = runs.iter().filter(|r| !r.case.viscous && r.case.degree == 2).collect();
     if let [a, b, c] = n2[..] {
         let (fa, fb, fc) = (a.discharge_coefficient(), b.discharge_coefficient(), c.discharge_coefficient());
-        let order = ((fb - fa) / (fc - fb)).log2();
-        let limit = fc + (fc - fb) / (2f64.powf(order) - 1.0);
-        let _ = writeln!(
-            md,
-            "\nRichardson extrapolation of the N = 2 slip-wall C_d from the three meshes: observed order {order:.2} \
-             (the straight-sided wall's second-order chord error limits it), mesh-converged C_d = {limit:.5}, \
-             against the planar throat correction {:.5}.",
-            a.corrected_reference / a.reference
-        );
-        rows.push(json!({
-            "study": "nozzle", "kind": "discharge-extrapolation", "degree": 2, "observed_order": order,
-            "discharge_coefficient": limit, "reference": a.corrected_reference / a.reference,
-        }));
+        let ratio = (fb - fa) / (fc - fb);
+        if ratio > 1.0 && ratio.is_finite() {
+            let order = ratio.log2();
+            let limit = fc + (fc - fb) / (ratio - 1.0);
+            let _ = writeln!(
+                md,
+                "\nRichardson extrapolation of the N = 2 slip-wall C_d from the three meshes: observed order \
+                 {order:.2}, mesh-converged C_d = {limit:.5}, against the planar throat correction {:.5} (whose \
+                 next terms are O(R⁻³)).",
+                a.corrected_reference / a.reference
+            );
+            rows.push(json!({
+                "study": "nozzle", "kind": "discharge-extrapolation", "degree": 2, "observed_order": order,
+                "discharge_coefficient": limit, "reference": a.corrected_reference / a.reference,
+            }));
+        } else {
+            let _ = writeln!(
+                md,
+                "\nThe N = 2 slip-wall C_d is not monotone in the mesh ({fa:.5}, {fb:.5}, {fc:.5}): no extrapolation."
+            );
+        }
     }
     md.push_str(
         "\n## Mass balance\n\nInflow minus outflow over inflow at the converged state, from the boundary fluxes the \
@@ -155,13 +163,13 @@ fn nozzle_study(quick: bool) -> Result<StudyOutput, String> {
     }
     md.push_str(
         "\n## Outlet reflection\n\nAn acoustic pulse (1e-3 of the pressure) leaving a Mach 0.29 stream; reflected \
-         over incident amplitude.\n\n| outlet | N | elements | reflected amplitude |\n|---|---:|---:|---:|\n",
+         over incident amplitude, with its sign.\n\n| outlet | N | elements | reflection coefficient |\n|---|---:|---:|---:|\n",
     );
     let pulse_cells: &[usize] = if quick { &[100] } else { &[50, 100, 200] };
     for outlet in [PulseOutlet::Pressure, PulseOutlet::FarField, PulseOutlet::Extrapolation] {
         for &cells in pulse_cells {
             let r = outlet_reflection(outlet, 3, cells).map_err(|e| format!("nozzle: reflection {outlet:?}: {e}"))?;
-            let _ = writeln!(md, "| {} | 3 | {cells} | {r:.3e} |", outlet.name());
+            let _ = writeln!(md, "| {} | 3 | {cells} | {r:+.3e} |", outlet.name());
             rows.push(json!({
                 "study": "nozzle", "kind": "reflection", "outlet": outlet.name(), "degree": 3, "elements": cells,
                 "reflected_amplitude": r,

@@ -52,8 +52,8 @@ fn jobs(quick: bool) -> Vec<(String, Job)> {
         for &p in becker {
             // The coarsest asymptotic levels (N = 3: 8 elements is pre-asymptotic, pairwise 3.25).
             let cells = match p {
-                1 | 4 => vec![32, 64, 128],
-                _ => vec![16, 32, 64],
+                3 => vec![16, 32, 64],
+                _ => vec![32, 64, 128],
             };
             jobs.push((format!("becker N={p} {scheme}"), job(ExactFlow::Becker, p, scheme, cells)));
         }
@@ -74,7 +74,9 @@ Required: L2 ≥ N + 1 − 0.2, L∞(ρ) ≥ N + 1 − 0.5 over the three resolu
 diffusion (measured in `tests/dg/parabolic.rs`), so its requirement for the channel flows is N − 0.2 (L∞ N − 0.5); \
 Becker's shock keeps N + 1. Known failures, \
 reported and not hidden: the penalty-free LDG loses about half an order where the exact flow meets Dirichlet data \
-(Couette's momentum and energy at N = 1: 1.5; Becker at N = 2: 2.5–2.9), and its steady iteration does not converge \
+(Couette's momentum and energy at N = 1: 1.5; Becker at N = 4: 4.73–4.79), and its steady iteration does not converge \
 for Poiseuille flow between two isothermal walls (the residual stalls at a drop of 1e-3 for N = 1–3 after 2e6 \
 iterations), so Poiseuille runs with BR1 only. Both point at LDG's boundary treatment without a penalty; Castillo, \
-Cockburn, Perugia & Schötzau (2000, SIAM J. Numer. Anal. 38:1676) analyse LDG with a boundary penalty.";
+Cockburn, Perugia & Schötzau (2000, SIAM J. Numer. Anal. 38:1676) analyse LDG with a boundary penalty. Open and \
+unexplained: Becker's shock at N = 2 converges at 2.6–2.8 in L2(ρ) and L2(ρE) with both schemes on 32 → 128 elements \
+(N = 1, 3, 4 reach N + 1 with BR1).";
