@@ -81,9 +81,21 @@ fn nozzle_study(quick: bool) -> Result<StudyOutput, String> {
     for (degree, cells) in inviscid_cases(quick) {
         runs.push(run(&case(false, degree, cells, true))?);
     }
+    // Viscous runs that fail are reported, not fatal: an explicit start from
+    // the inviscid profile against a no-slip wall is an impulsive start.
+    let mut failures = String::new();
     if !quick {
         for (degree, cells) in [(3, [14, 4]), (3, [28, 8]), (4, [28, 8])] {
-            runs.push(run(&case(true, degree, cells, true))?);
+            match run(&case(true, degree, cells, true)) {
+                Ok(r) => runs.push(r),
+                Err(e) => {
+                    let _ = writeln!(failures, "- viscous N = {degree}, {cells:?} elements: **failed**: {e}");
+                    rows.push(json!({
+                        "study": "nozzle", "kind": "mass-flux", "viscous": true, "degree": degree, "cells": cells,
+                        "error": e,
+                    }));
+                }
+            }
         }
     }
     for r in &runs {
@@ -129,6 +141,10 @@ fn nozzle_study(quick: bool) -> Result<StudyOutput, String> {
             );
         }
     }
+    if !failures.is_empty() {
+        md.push_str("\nRuns that did not reach a steady state:\n\n");
+        md.push_str(&failures);
+    }
     md.push_str(
         "\n## Mass balance\n\nInflow minus outflow over inflow at the converged state, from the boundary fluxes the \
          operators applied (`dg::diagnostics::BoundaryFluxes`).\n\n| wall | N | elements | imbalance |\n|---|---:|---:|---:|\n",
@@ -142,7 +158,7 @@ fn nozzle_study(quick: bool) -> Result<StudyOutput, String> {
     }
     md.push_str(
         "\n## Steady-state cost\n\nThe same inviscid case with local (element-wise) and global pseudo-time steps.\n\n\
-         | N | elements | steps | iterations | RHS wall time (s) | ṁ vs 1-D |\n|---:|---:|---|---:|---:|---:|\n",
+         | N | elements | steps | iterations | wall time (s) | ṁ vs 1-D |\n|---:|---:|---|---:|---:|---:|\n",
     );
     let cost_cells = if quick { [14, 4] } else { [28, 8] };
     for lts in [true, false] {
