@@ -56,8 +56,17 @@ const F_BODY: f64 = 8.0 * MU * CHANNEL_VELOCITY / (CHANNEL_HEIGHT * CHANNEL_HEIG
 
 /// An exact channel profile.
 type ChannelProfile = fn(&[f64; 2]) -> [f64; 4];
-/// L∞(ρ) per level.
-type Linf = Vec<f64>;
+
+/// One flow's errors over the resolutions.
+struct Errors {
+    h: Vec<f64>,
+    dim: usize,
+    names: Vec<&'static str>,
+    /// L2 per variable, then per level.
+    l2: Vec<Vec<f64>>,
+    /// L∞(ρ) per level.
+    linf: Vec<f64>,
+}
 
 /// An exact flow of the study.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -208,7 +217,7 @@ pub fn ns_exact_convergence(
     cells: &[usize],
 ) -> Result<Vec<ConvergenceResult>, DgError> {
     let label = format!("{} {scheme}", flow.name());
-    let (h, dim, names, l2, linf): (Vec<f64>, usize, Vec<&str>, Vec<Vec<f64>>, Linf) = match flow {
+    let Errors { h, dim, names, l2, linf } = match flow {
         ExactFlow::Becker => {
             let mut l2 = vec![Vec::new(); 3];
             let mut linf = Vec::new();
@@ -217,7 +226,13 @@ pub fn ns_exact_convergence(
                 (0..3).for_each(|k| l2[k].push(e[k]));
                 linf.push(inf);
             }
-            (cells.iter().map(|&n| 4.0 / n as f64).collect(), 1, vec!["rho", "rho_u", "rho_e"], l2, linf)
+            Errors {
+                h: cells.iter().map(|&n| 4.0 / n as f64).collect(),
+                dim: 1,
+                names: vec!["rho", "rho_u", "rho_e"],
+                l2,
+                linf,
+            }
         }
         _ => {
             let mut l2 = vec![Vec::new(); 4];
@@ -228,7 +243,7 @@ pub fn ns_exact_convergence(
                 linf.push(inf);
             }
             let h = cells.iter().map(|&n| CHANNEL_HEIGHT / n as f64).collect();
-            (h, 2, vec!["rho", "rho_u", "rho_v", "rho_e"], l2, linf)
+            Errors { h, dim: 2, names: vec!["rho", "rho_u", "rho_v", "rho_e"], l2, linf }
         }
     };
     // rho_v is zero in both channel flows: its error is round-off, not a series.
