@@ -43,7 +43,8 @@ pub struct CheckpointPolicy {
     pub path: PathBuf,
     /// Save every this many iterations (≥ 1).
     pub every: u64,
-    /// Start from the file if it exists (its fingerprint must match).
+    /// Start from the file if it exists (its fingerprint, and the scheme,
+    /// Courant number and step kind it was written with, must match).
     pub resume: bool,
 }
 
@@ -173,6 +174,23 @@ pub fn steady_state<const D: usize, const NV: usize, H: SpatialOperator<D, NV>>(
             field: "checkpoint",
             reason: format!("{}: no residual references in its label {:?}", c.path.display(), cp.label),
         })?;
+        // The pseudo-time stepping must be the one the checkpoint was written
+        // with, or the resumed run is another iteration (the space's
+        // fingerprint does not cover it).
+        if let Some(written) = cp.label.split("stepping = ").nth(1).and_then(|r| r.split(';').next()) {
+            let now = stepping_label(params);
+            if written.trim() != now {
+                return Err(DgError::InvalidParameter {
+                    field: "checkpoint",
+                    reason: format!(
+                        "{} was written with stepping `{}`, this run uses `{now}`: resume with the same scheme, \
+                         Courant number and steps, or start afresh",
+                        c.path.display(),
+                        written.trim()
+                    ),
+                });
+            }
+        }
         initial = Some(r0);
         resumed_scale = Some(s0);
     }
@@ -266,9 +284,15 @@ pub fn steady_state<const D: usize, const NV: usize, H: SpatialOperator<D, NV>>(
         if let Some(c) = &params.checkpoint
             && iteration.is_multiple_of(c.every)
         {
-            Checkpoint::of_state(&references_label(&r0, &scale), t, iteration, semi.fingerprint(), u)
-                .write(&c.path)
-                .map_err(|e| checkpoint_error(&c.path, e))?;
+            Checkpoint::of_state(
+                &format!("{}; stepping = {}", references_label(&r0, &scale), stepping_label(params)),
+                t,
+                iteration,
+                semi.fingerprint(),
+                u,
+            )
+            .write(&c.path)
+            .map_err(|e| checkpoint_error(&c.path, e))?;
         }
     };
     if history.last().map(|h| h.0) != Some(iteration) {
@@ -306,6 +330,12 @@ fn at_iteration(iteration: u64, e: DgError) -> DgError {
 fn references_label<const NV: usize>(r0: &[f64; NV], scale: &[f64; NV]) -> String {
     let join = |v: &[f64; NV]| v.iter().map(|x| format!("{x:e}")).collect::<Vec<_>>().join(" ");
     format!("steady state; R0 = {}; scale = {}", join(r0), join(scale))
+}
+
+/// The scheme, Courant number and step kind of `params`, as the checkpoint label records them.
+fn stepping_label(params: &SteadyParams) -> String {
+    let steps = if params.local_time_stepping { "local" } else { "global" };
+    format!("{} cfl {:e} {steps}", params.scheme.name, params.cfl)
 }
 
 fn references_from_label<const NV: usize>(label: &str) -> Option<([f64; NV], [f64; NV])> {

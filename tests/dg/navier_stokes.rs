@@ -305,6 +305,20 @@ fn steady_runs_resume_from_checkpoints_and_report_divergence() {
     steady_state(&mut semi, &mut part, 0.0, &killed).unwrap();
     let (mut semi, _) = couette_semi(2, ViscousScheme::Br1);
     let mut resumed = start(&semi);
+    // Resuming with another Courant number, scheme or step kind is refused.
+    for other in [
+        SteadyParams { cfl: 0.5, checkpoint: Some(cp.clone()), ..base.clone() },
+        SteadyParams { scheme: kinspray::ode::ButcherTableau::rk4(), checkpoint: Some(cp.clone()), ..base.clone() },
+        SteadyParams { local_time_stepping: false, checkpoint: Some(cp.clone()), ..base.clone() },
+    ] {
+        let (mut semi, _) = couette_semi(2, ViscousScheme::Br1);
+        let mut u = start(&semi);
+        let e = steady_state(&mut semi, &mut u, 0.0, &other).unwrap_err();
+        assert!(
+            matches!(&e, DgError::InvalidParameter { field: "checkpoint", reason } if reason.contains("stepping")),
+            "{e}"
+        );
+    }
     let again = SteadyParams { checkpoint: Some(cp), ..base.clone() };
     let r = steady_state(&mut semi, &mut resumed, 0.0, &again).unwrap();
     assert_eq!(r.resumed_from, Some(50));
