@@ -50,6 +50,13 @@ fn boundary_node_areas_sum_to_the_boundary_size() {
         assert!((area - expected).abs() < 1e-13, "{tag}: {area}");
     }
     assert!(matches!(BoundaryFluxes::from_scaled(&space, &zero[1..]), Err(DgError::SizeMismatch { .. })));
+    let mut bad = zero.clone();
+    bad[3] = [f64::NAN];
+    assert!(matches!(
+        BoundaryFluxes::from_scaled(&space, &bad),
+        Err(DgError::InvalidParameter { field: "boundary fluxes", .. })
+    ));
+    assert!(BoundaryFluxes::<3, 1>::from_scaled(&space, &[]).is_err());
 }
 
 /// |∫du| + |∫G| scales: the round-off of the balance is relative to the

@@ -63,10 +63,17 @@ impl<const D: usize> WallStress<D> {
 impl<const D: usize, const NV: usize> BoundaryFluxes<D, NV> {
     /// The fluxes from `space` and the scaled outward fluxes `scaled` at
     /// every boundary face node (as [`SpatialOperator::add_boundary_flux`]
-    /// leaves them); an error if `scaled` has another length.
+    /// leaves them); an error if `scaled` has another length or a value
+    /// that is not finite (naming the boundary face node).
     pub fn from_scaled(space: &DgSpace<D>, scaled: &[[f64; NV]]) -> Result<Self, DgError> {
         let fl = space.nodes_per_face();
         space.check_boundary_len(scaled.len())?;
+        if let Some(q) = scaled.iter().position(|f| !f.iter().all(|v| v.is_finite())) {
+            return Err(DgError::InvalidParameter {
+                field: "boundary fluxes",
+                reason: format!("boundary face node {q} has the non-finite flux {:?}", scaled[q]),
+            });
+        }
         let weights = super::face_weights(space);
         let g = &space.geometry;
         let tags = space.boundary_tags().to_vec();

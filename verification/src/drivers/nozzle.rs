@@ -324,3 +324,20 @@ pub fn outlet_reflection(outlet: PulseOutlet, degree: usize, cells: usize) -> Re
         .fold(0.0, |a: f64, d| if d.abs() > a.abs() { d } else { a });
     Ok(reflected / (PULSE_AMPLITUDE * p0))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Isentropic area–Mach values (γ = 1.4: A/A* = 1.6875 at M = 2, 1.1762
+    /// at M = 0.6, the standard table) on both branches; bad input refused.
+    #[test]
+    fn area_mach_inverts_the_area_ratio_and_refuses_bad_input() {
+        assert!((area_mach(1.4, 1.6875, true).unwrap() - 2.0).abs() < 1e-4);
+        assert!((area_mach(1.4, 1.1882, false).unwrap() - 0.6).abs() < 2e-4);
+        assert!((area_mach(1.4, 1.0, false).unwrap() - 1.0).abs() < 1e-6);
+        for (g, r) in [(1.0, 2.0), (f64::NAN, 2.0), (1.4, 0.5), (1.4, f64::NAN), (1.4, f64::INFINITY), (1.4, -1.0)] {
+            assert!(area_mach(g, r, true).is_err(), "gamma {g}, ratio {r}");
+        }
+    }
+}
