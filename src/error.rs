@@ -28,6 +28,9 @@ pub enum Error {
     /// A gas law or relation was given an invalid parameter or state.
     #[error(transparent)]
     Gas(#[from] crate::gas::GasError),
+    /// The hydrocode met an invalid parameter or state.
+    #[error(transparent)]
+    Hydro(#[from] crate::hydro::HydroError),
     /// A material model was given an invalid parameter or state.
     #[error(transparent)]
     Material(#[from] crate::materials::MaterialError),

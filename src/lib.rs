@@ -51,6 +51,7 @@ pub mod dg;
 pub mod equations;
 pub mod error;
 pub mod gas;
+pub mod hydro;
 pub mod io;
 pub mod materials;
 pub mod mesh;

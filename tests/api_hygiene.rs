@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 /// The layering order of the library's top-level modules.
-const ORDER: [&str; 14] = [
+const ORDER: [&str; 15] = [
     "real",
     "quadrature",
     "basis",
@@ -18,6 +18,7 @@ const ORDER: [&str; 14] = [
     "dg",
     "particles",
     "materials",
+    "hydro",
     "verify",
     "error",
 ];

@@ -14,8 +14,10 @@ mod convergence;
 mod exact;
 mod mms;
 pub mod reference;
+mod stiffened_riemann;
 
 pub use convergence::{ConvergenceResult, least_squares_order, pairwise_orders};
 pub use exact::{AdvectedSine, ExactSolution, ProductSine};
 pub use mms::{ManufacturedSource, ViscousManufacturedSource, manufactured_source, viscous_manufactured_source};
 pub use reference::check_pinned;
+pub use stiffened_riemann::{StiffenedRiemann, StiffenedSample, StiffenedState};

@@ -1,0 +1,209 @@
+//! Mixed-cell thermodynamics: the pressures and sound speeds of the cell
+//! materials, pressure-equilibrium relaxation, and the cleanup of tiny
+//! volume fractions.
+
+use super::{Hydro, HydroError, MixedCellClosure, pad};
+
+/// Materials below this volume fraction do not enter the cell's sound speed (the time step).
+const SOUND_SPEED_FRACTION: f64 = 1e-6;
+
+impl<const D: usize> Hydro<D> {
+    fn material_error(&self, c: usize, k: usize, source: crate::materials::MaterialError) -> HydroError {
+        HydroError::Material {
+            time: self.time,
+            cell: pad(self.grid.cell_multi(c)),
+            material: k,
+            name: self.phases[k].name().into(),
+            source: Box::new(source),
+        }
+    }
+
+    /// Relaxes (if asked) and evaluates every cell: material pressures, the
+    /// cell pressure $\sum_k f_k p_k$ and the largest sound speed.
+    pub(super) fn evaluate(&mut self) -> Result<(), HydroError> {
+        if let MixedCellClosure::PressureEquilibrium { tolerance, max_iterations } = self.params.closure {
+            for c in 0..self.grid.num_cells() {
+                self.relax(c, tolerance, max_iterations)?;
+            }
+        }
+        for c in 0..self.grid.num_cells() {
+            let total: f64 = self.materials.iter().map(|m| m.volume[c]).sum();
+            let (mut p_cell, mut c_max) = (0.0, 0.0f64);
+            for k in 0..self.phases.len() {
+                let m = &self.materials[k];
+                self.work.material_pressure[k][c] = 0.0;
+                if m.volume[c] <= 0.0 || m.mass[c] <= 0.0 || self.phases[k].is_void() {
+                    continue;
+                }
+                let rho = m.mass[c] / m.volume[c];
+                let e = m.energy[c];
+                let p = self.phases[k].pressure(rho, e).map_err(|s| self.material_error(c, k, s))?;
+                let cs = self.phases[k].sound_speed(rho, e).map_err(|s| self.material_error(c, k, s))?;
+                self.work.material_pressure[k][c] = p;
+                p_cell += m.volume[c] / total * p;
+                // Slivers (below 1e-6 of the cell) do not set the time step.
+                if m.volume[c] >= SOUND_SPEED_FRACTION * total {
+                    c_max = c_max.max(cs);
+                }
+            }
+            self.work.pressure[c] = p_cell;
+            self.work.sound_speed[c] = c_max;
+        }
+        Ok(())
+    }
+
+    /// Pressure-equilibrium relaxation of cell `c` among its non-void materials.
+    fn relax(&mut self, c: usize, tolerance: f64, max_iterations: usize) -> Result<(), HydroError> {
+        const MAX: usize = 8;
+        let nm = self.phases.len();
+        let active: usize = (0..nm)
+            .filter(|&k| {
+                !self.phases[k].is_void() && self.materials[k].volume[c] > 0.0 && self.materials[k].mass[c] > 0.0
+            })
+            .count();
+        if active < 2 {
+            return Ok(());
+        }
+        if nm > MAX {
+            return Err(HydroError::SizeMismatch {
+                what: "materials in a pressure-equilibrium cell (at most)",
+                expected: MAX,
+                got: nm,
+            });
+        }
+        let mut p = [0.0; MAX];
+        let mut b = [0.0; MAX];
+        let mut spread = f64::INFINITY;
+        for _ in 0..max_iterations {
+            let (mut num, mut den, mut b_min) = (0.0, 0.0, f64::INFINITY);
+            for k in 0..nm {
+                let m = &self.materials[k];
+                if self.phases[k].is_void() || m.volume[c] <= 0.0 || m.mass[c] <= 0.0 {
+                    b[k] = 0.0;
+                    continue;
+                }
+                let rho = m.mass[c] / m.volume[c];
+                p[k] = self.phases[k].pressure(rho, m.energy[c]).map_err(|s| self.material_error(c, k, s))?;
+                let cs = self.phases[k].sound_speed(rho, m.energy[c]).map_err(|s| self.material_error(c, k, s))?;
+                b[k] = rho * cs * cs;
+                b_min = b_min.min(b[k]);
+                num += m.volume[c] * p[k] / b[k];
+                den += m.volume[c] / b[k];
+            }
+            let p_bar = num / den;
+            spread = (0..nm).filter(|&k| b[k] > 0.0).map(|k| (p[k] - p_bar).abs()).fold(0.0, f64::max);
+            if spread <= tolerance * (p_bar.abs() + 1e-6 * b_min) {
+                return Ok(());
+            }
+            // Volume changes, clamped to half the volume, balanced to sum to zero.
+            let mut dv = [0.0; MAX];
+            let (mut pos, mut neg) = (0.0, 0.0);
+            for k in 0..nm {
+                if b[k] > 0.0 {
+                    let v = self.materials[k].volume[c];
+                    dv[k] = (v * (p[k] - p_bar) / b[k]).clamp(-0.5 * v, 0.5 * v);
+                    if dv[k] > 0.0 {
+                        pos += dv[k];
+                    } else {
+                        neg -= dv[k];
+                    }
+                }
+            }
+            let (sp, sn) = if pos > neg {
+                (neg / pos, 1.0)
+            } else if neg > 0.0 {
+                (1.0, pos / neg)
+            } else {
+                (1.0, 1.0)
+            };
+            for k in 0..nm {
+                if b[k] > 0.0 {
+                    let dvk = dv[k] * if dv[k] > 0.0 { sp } else { sn };
+                    let m = &mut self.materials[k];
+                    m.energy[c] -= p_bar * dvk / m.mass[c];
+                    m.volume[c] += dvk;
+                }
+            }
+        }
+        Err(HydroError::Equilibrium {
+            time: self.time,
+            cell: pad(self.grid.cell_multi(c)),
+            iterations: max_iterations,
+            spread,
+        })
+    }
+
+    /// Moves materials below the minimum volume fraction to the face
+    /// neighbour holding most of them (mass and energy move; the kinetic
+    /// energy the node masses gain or lose is taken from the moved internal
+    /// energy, so the total is conserved); the volume goes to the cell's
+    /// other materials in proportion.
+    pub(super) fn cleanup(&mut self) {
+        let f_min = self.params.min_fraction;
+        if f_min <= 0.0 {
+            return;
+        }
+        let nm = self.phases.len();
+        let cells = self.grid.cells();
+        let corners = 1usize << D;
+        for c in 0..self.grid.num_cells() {
+            let v = self.work.eulerian_volume[c];
+            for k in 0..nm {
+                let vk = self.materials[k].volume[c];
+                if vk <= 0.0 || vk >= f_min * v {
+                    continue;
+                }
+                let rest: f64 = (0..nm).filter(|&j| j != k).map(|j| self.materials[j].volume[c]).sum();
+                if rest <= 0.0 {
+                    continue;
+                }
+                let i = self.grid.cell_multi(c);
+                let mut target = None;
+                let mut best = f_min;
+                for d in 0..D {
+                    for s in [-1isize, 1] {
+                        let j = i[d] as isize + s;
+                        if j < 0 || j >= cells[d] as isize {
+                            continue;
+                        }
+                        let nb = (c as isize + s * self.grid.cell_stride(d) as isize) as usize;
+                        let f = self.materials[k].volume[nb] / self.work.eulerian_volume[nb];
+                        if f >= best {
+                            best = f;
+                            target = Some(nb);
+                        }
+                    }
+                }
+                let Some(nb) = target else { continue };
+                let (dm, e) = (self.materials[k].mass[c], self.materials[k].energy[c]);
+                if dm > 0.0 {
+                    let ke = |cell: usize, u: &[[f64; D]]| {
+                        let ii = self.grid.cell_multi(cell);
+                        (0..corners)
+                            .map(|b| {
+                                let p = self.grid.node_index(std::array::from_fn(|e| ii[e] + ((b >> e) & 1)));
+                                0.5 * u[p].iter().map(|x| x * x).sum::<f64>()
+                            })
+                            .sum::<f64>()
+                    };
+                    let dke = dm / corners as f64 * (ke(nb, &self.velocity) - ke(c, &self.velocity));
+                    let m = &mut self.materials[k];
+                    let e_total = m.mass[nb] * m.energy[nb] + dm * e - dke;
+                    m.mass[nb] += dm;
+                    m.energy[nb] = e_total / m.mass[nb];
+                }
+                let m = &mut self.materials[k];
+                m.volume[c] = 0.0;
+                m.mass[c] = 0.0;
+                m.energy[c] = 0.0;
+                for j in 0..nm {
+                    if j != k {
+                        let vj = self.materials[j].volume[c];
+                        self.materials[j].volume[c] = vj + vk * vj / rest;
+                    }
+                }
+                self.stats.cleanups += 1;
+            }
+        }
+    }
+}

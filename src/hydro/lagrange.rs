@@ -1,0 +1,337 @@
+//! The Lagrangian step: artificial viscosity, the time step, the predictor
+//! half step for the pressure, node accelerations and the compatible energy
+//! update (see the module docs of [`super`]).
+
+use super::solver::face_count;
+use super::{BoxBoundaries, BoxBoundary, Hydro, HydroError, HydroGrid, StepLimit, pad};
+
+/// Multi-index of face `f` normal to `d` (face `j_d` in `0..=n_d`, cells elsewhere).
+pub(super) fn face_multi<const D: usize>(grid: &HydroGrid<D>, d: usize, f: usize) -> [usize; D] {
+    let cells = grid.cells();
+    let mut r = f;
+    std::array::from_fn(|e| {
+        let n = cells[e] + usize::from(e == d);
+        let j = r % n;
+        r /= n;
+        j
+    })
+}
+
+/// Linear index of the face with multi-index `j` normal to `d`.
+pub(super) fn face_index<const D: usize>(grid: &HydroGrid<D>, d: usize, j: [usize; D]) -> usize {
+    let cells = grid.cells();
+    let mut f = 0;
+    let mut stride = 1;
+    for e in 0..D {
+        f += j[e] * stride;
+        stride *= cells[e] + usize::from(e == d);
+    }
+    f
+}
+
+/// Imposes the boundary conditions on node velocities.
+pub(super) fn apply_velocity_conditions<const D: usize>(
+    grid: &HydroGrid<D>,
+    boundaries: &BoxBoundaries<D>,
+    u: &mut [[f64; D]],
+) {
+    for p in 0..u.len() {
+        apply_node_conditions(grid, boundaries, p, &mut u[p]);
+    }
+}
+
+/// Imposes the boundary conditions on the velocity `u` of node `p`.
+pub(super) fn apply_node_conditions<const D: usize>(
+    grid: &HydroGrid<D>,
+    boundaries: &BoxBoundaries<D>,
+    p: usize,
+    u: &mut [f64; D],
+) {
+    let cells = grid.cells();
+    let n = grid.node_multi(p);
+    for d in 0..D {
+        for side in 0..2 {
+            let on = if side == 0 { n[d] == 0 } else { n[d] == cells[d] };
+            if !on {
+                continue;
+            }
+            match boundaries.faces[d][side] {
+                BoxBoundary::Reflecting => u[d] = 0.0,
+                BoxBoundary::FixedVelocity(v) => *u = v,
+                BoxBoundary::Transmitting => {}
+            }
+        }
+    }
+}
+
+impl<const D: usize> Hydro<D> {
+    /// Face volume fluxes `factor · Σ w u_d` for every face from the node velocities `u`.
+    pub(super) fn face_fluxes(&mut self, use_half: bool, factor: f64) {
+        let grid = &self.grid;
+        let u = if use_half { &self.work.half_velocity } else { &self.velocity };
+        for d in 0..D {
+            let flux = &mut self.work.face_flux[d];
+            for f in 0..face_count(grid, d) {
+                let j = face_multi(grid, d, f);
+                let cell: [isize; D] = j.map(|x| x as isize);
+                let mut sum = 0.0;
+                for t in 0..(1usize << D) {
+                    if (t >> d) & 1 == 1 {
+                        continue;
+                    }
+                    let node = std::array::from_fn(|e| j[e] + ((t >> e) & 1));
+                    sum += grid.face_node_weight(cell, d, t) * u[grid.node_index(node)][d];
+                }
+                flux[f] = factor * sum;
+            }
+        }
+    }
+
+    /// Net outward face flux of cell `c` (the volume change for the fluxes in `face_flux`).
+    pub(super) fn net_flux(&self, c: usize) -> f64 {
+        let i = self.grid.cell_multi(c);
+        let mut s = 0.0;
+        for d in 0..D {
+            let lo = face_index(&self.grid, d, i);
+            let mut hi_j = i;
+            hi_j[d] += 1;
+            let hi = face_index(&self.grid, d, hi_j);
+            s += self.work.face_flux[d][hi] - self.work.face_flux[d][lo];
+        }
+        s
+    }
+
+    /// Volume rates (m³/s) of every cell from the current node velocities.
+    pub(super) fn volume_rates(&mut self) {
+        self.face_fluxes(false, 1.0);
+        for c in 0..self.grid.num_cells() {
+            self.work.rate[c] = self.net_flux(c);
+        }
+    }
+
+    /// The scalar artificial viscosity from the volume rates.
+    pub(super) fn viscosity(&mut self) {
+        let l = self.grid.spacing().iter().copied().fold(f64::INFINITY, f64::min);
+        let (cq, cl) = (self.params.quadratic_viscosity, self.params.linear_viscosity);
+        for c in 0..self.grid.num_cells() {
+            let v = self.work.eulerian_volume[c];
+            let div = self.work.rate[c] / v;
+            let rho: f64 = self.materials.iter().map(|m| m.mass[c]).sum::<f64>() / v;
+            self.work.viscosity[c] = if div < 0.0 {
+                rho * (cq * cq * l * l * div * div + cl * self.work.sound_speed[c] * l * (-div))
+            } else {
+                0.0
+            };
+        }
+    }
+
+    /// The stable step and what limits it, capped at `t_end`.
+    pub(super) fn stable_step(&self, t_end: f64) -> (f64, StepLimit, [usize; D]) {
+        let h = self.grid.spacing();
+        let h_min = h.iter().copied().fold(f64::INFINITY, f64::min);
+        let mut best = (f64::INFINITY, StepLimit::SoundSpeed, [0usize; D]);
+        let mut offer = |dt: f64, limit: StepLimit, cell: [usize; D]| {
+            if dt < best.0 {
+                best = (dt, limit, cell);
+            }
+        };
+        for c in 0..self.grid.num_cells() {
+            let v = self.work.eulerian_volume[c];
+            let rho: f64 = self.materials.iter().map(|m| m.mass[c]).sum::<f64>() / v;
+            if rho > 0.0 {
+                let s = (self.work.sound_speed[c].powi(2) + 2.0 * self.work.viscosity[c] / rho).sqrt();
+                if s > 0.0 {
+                    offer(self.params.cfl * h_min / s, StepLimit::SoundSpeed, self.grid.cell_multi(c));
+                }
+            }
+            if self.work.rate[c] < 0.0 {
+                offer(
+                    self.params.volume_change * v / -self.work.rate[c],
+                    StepLimit::VolumeChange,
+                    self.grid.cell_multi(c),
+                );
+            }
+        }
+        let cells = self.grid.cells();
+        for (p, u) in self.velocity.iter().enumerate() {
+            for d in 0..D {
+                if u[d] != 0.0 {
+                    let n = self.grid.node_multi(p);
+                    let cell = std::array::from_fn(|e| n[e].min(cells[e] - 1));
+                    offer(self.params.advection_cfl * h[d] / u[d].abs(), StepLimit::Advection, cell);
+                }
+            }
+        }
+        let cell = best.2;
+        let mut cap = |dt: f64, limit: StepLimit| {
+            if dt < best.0 {
+                best = (dt, limit, cell);
+            }
+        };
+        if let Some(prev) = self.dt_prev {
+            cap(self.params.growth * prev, StepLimit::Growth);
+        } else if let Some(dt0) = self.params.initial_dt {
+            cap(dt0, StepLimit::EndTime);
+        }
+        cap(t_end - self.time, StepLimit::EndTime);
+        best
+    }
+
+    /// Volume fraction of void in cell `c` (0 without void).
+    pub(super) fn void_fraction(&self, c: usize, total: f64) -> f64 {
+        let mut v = 0.0;
+        for (k, ph) in self.phases.iter().enumerate() {
+            if ph.is_void() {
+                v += self.materials[k].volume[c];
+            }
+        }
+        if total > 0.0 { v / total } else { 0.0 }
+    }
+
+    /// The viscosity acting on the materials: $q/(1 - f_\mathrm{void})$, so that
+    /// $\sum_{k\ne\mathrm{void}} (p_k + \tilde q) f_k = p + q$.
+    fn material_viscosity(&self, c: usize, total: f64) -> f64 {
+        let fv = self.void_fraction(c, total);
+        if fv < 1.0 { self.work.viscosity[c] / (1.0 - fv) } else { 0.0 }
+    }
+
+    fn cell_volume_sum(&self, c: usize) -> f64 {
+        self.materials.iter().map(|m| m.volume[c]).sum()
+    }
+
+    fn state_error(&self, c: usize, k: usize, what: &str) -> HydroError {
+        let m = &self.materials[k];
+        HydroError::InvalidState {
+            time: self.time,
+            cell: pad(self.grid.cell_multi(c)),
+            material: k,
+            what: what.into(),
+            volume: m.volume[c],
+            mass: m.mass[c],
+            energy: m.energy[c],
+        }
+    }
+
+    /// Predictor: pressures after half a step of compression at the start velocities.
+    pub(super) fn predict(&mut self, dt: f64) -> Result<(), HydroError> {
+        for c in 0..self.grid.num_cells() {
+            let total = self.cell_volume_sum(c);
+            let dv = 0.5 * dt * self.work.rate[c];
+            let q = self.material_viscosity(c, total);
+            let mut p_cell = 0.0;
+            for k in 0..self.phases.len() {
+                let m = &self.materials[k];
+                let (vk, mk) = (m.volume[c], m.mass[c]);
+                self.work.material_half_pressure[k][c] = 0.0;
+                if vk <= 0.0 || self.phases[k].is_void() || mk <= 0.0 {
+                    continue;
+                }
+                let f = vk / total;
+                let dvk = f * dv;
+                let v_half = vk + dvk;
+                if !(v_half > 0.0) {
+                    return Err(self.state_error(c, k, "volume not positive after the predictor half step"));
+                }
+                let e_half = m.energy[c] - (self.work.material_pressure[k][c] + q) * dvk / mk;
+                let p = self.phases[k].pressure(mk / v_half, e_half).map_err(|source| HydroError::Material {
+                    time: self.time + 0.5 * dt,
+                    cell: pad(self.grid.cell_multi(c)),
+                    material: k,
+                    name: self.phases[k].name().into(),
+                    source: Box::new(source),
+                })?;
+                self.work.material_half_pressure[k][c] = p;
+                p_cell += f * p;
+            }
+            self.work.half_pressure[c] = p_cell;
+        }
+        Ok(())
+    }
+
+    /// Node accelerations from the half-step pressures plus viscosity; sets
+    /// the new velocities and the half-step velocities.
+    pub(super) fn accelerate(&mut self, dt: f64) {
+        let cells = self.grid.cells();
+        let corners = 1usize << D;
+        for p in 0..self.grid.num_nodes() {
+            let n = self.grid.node_multi(p);
+            let mut force = [0.0; D];
+            let mut mass = 0.0;
+            'corners: for b in 0..corners {
+                let mut ghost_index = [0isize; D];
+                let mut c = 0;
+                for d in 0..D {
+                    let i = n[d] as isize - 1 + ((b >> d) & 1) as isize;
+                    ghost_index[d] = i;
+                    let side = if i < 0 {
+                        0
+                    } else if i >= cells[d] as isize {
+                        1
+                    } else {
+                        c += i as usize * self.grid.cell_stride(d);
+                        continue;
+                    };
+                    if !self.boundaries.transmits(d, side) {
+                        continue 'corners;
+                    }
+                    c += i.clamp(0, cells[d] as isize - 1) as usize * self.grid.cell_stride(d);
+                }
+                let load = self.work.half_pressure[c] + self.work.viscosity[c];
+                let corner = !b & (corners - 1);
+                for d in 0..D {
+                    let w = self.grid.face_node_weight(ghost_index, d, corner);
+                    force[d] += if (corner >> d) & 1 == 1 { load * w } else { -load * w };
+                }
+                mass += self.materials.iter().map(|m| m.mass[c]).sum::<f64>() / corners as f64;
+            }
+            self.work.node_mass[p] = mass;
+            let u = &mut self.work.half_velocity[p];
+            *u = self.velocity[p];
+            if mass > 0.0 {
+                for d in 0..D {
+                    u[d] += dt * force[d] / mass;
+                }
+            }
+        }
+        // half_velocity holds u^{n+1} here.
+        apply_velocity_conditions(&self.grid, &self.boundaries, &mut self.work.half_velocity);
+        for p in 0..self.grid.num_nodes() {
+            let new = self.work.half_velocity[p];
+            let old = self.velocity[p];
+            self.velocity[p] = new;
+            self.work.half_velocity[p] = std::array::from_fn(|d| 0.5 * (old[d] + new[d]));
+        }
+    }
+
+    /// The compatible energy update and the Lagrangian volumes; leaves the
+    /// step's face volume fluxes in `face_flux` for the remap.
+    pub(super) fn advance_energy(&mut self, dt: f64) -> Result<(), HydroError> {
+        self.face_fluxes(true, dt);
+        for c in 0..self.grid.num_cells() {
+            let total = self.cell_volume_sum(c);
+            let dv = self.net_flux(c);
+            let q = self.material_viscosity(c, total);
+            for k in 0..self.phases.len() {
+                let vk = self.materials[k].volume[c];
+                if vk <= 0.0 {
+                    continue;
+                }
+                let dvk = vk / total * dv;
+                let mk = self.materials[k].mass[c];
+                if !self.phases[k].is_void() && mk > 0.0 {
+                    let work = (self.work.material_half_pressure[k][c] + q) * dvk;
+                    self.materials[k].energy[c] -= work / mk;
+                }
+                self.materials[k].volume[c] = vk + dvk;
+                if !(vk + dvk > 0.0) || !self.materials[k].energy[c].is_finite() {
+                    return Err(self.state_error(
+                        c,
+                        k,
+                        "volume not positive or energy not finite after the Lagrangian step",
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+}

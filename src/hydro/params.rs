@@ -1,0 +1,109 @@
+//! Parameters of the hydrocode.
+
+use super::HydroError;
+
+/// How a mixed cell's materials share the cell's volume change and pressure.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub enum MixedCellClosure {
+    /// Each material keeps its own density and energy; the volume change is
+    /// shared in proportion to the volume fractions (equal strain); the cell
+    /// pressure is $\sum_k f_k p_k$ with void counting as zero (CTH's default, `mmp0`).
+    VolumeWeighted,
+    /// After every step the materials' volumes are relaxed to a common
+    /// pressure: $\Delta V_k = V_k(p_k - \bar p)/B_k$ with $B_k = \rho_k c_k^2$
+    /// and $\bar p = \sum (V_k p_k/B_k)/\sum(V_k/B_k)$, each step clamped to half
+    /// the volume, energy exchanged as $-\bar p\,\Delta V_k$ (Miller & Puckett,
+    /// JCP 128 (1996) 134), iterated until
+    /// $\max_k|p_k - \bar p| \le$ `tolerance` $(|\bar p| + p_\mathrm{ref})$ with
+    /// $p_\mathrm{ref} = \min_k B_k\cdot 10^{-6}$; not converging in
+    /// `max_iterations` is an error. Void takes no part (its volume stays).
+    PressureEquilibrium {
+        /// Relative tolerance.
+        tolerance: f64,
+        /// Iteration limit.
+        max_iterations: usize,
+    },
+}
+
+impl MixedCellClosure {
+    /// Pressure equilibrium to 1e-8 in at most 50 iterations.
+    pub fn pressure_equilibrium() -> Self {
+        Self::PressureEquilibrium { tolerance: 1e-8, max_iterations: 50 }
+    }
+}
+
+/// Parameters of [`super::Hydro`]; `Default` gives the documented defaults.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct HydroParams {
+    /// Sound-speed Courant number: $\Delta t \le C\,h_\mathrm{min}/\sqrt{c^2 + 2q/\rho}$ (0.5, BookLeaf's CFL safety).
+    pub cfl: f64,
+    /// Advection Courant number: $\Delta t \le C_u\,h_d/|u_d|$ (0.5, CloverLeaf's `dtu_safe`).
+    pub advection_cfl: f64,
+    /// Relative volume change per step: $\Delta t \le C_V V/|\dot V|$ (0.25, BookLeaf's divergence safety).
+    pub volume_change: f64,
+    /// Largest growth of the step from one step to the next (1.5, CloverLeaf's `dtrise`).
+    pub growth: f64,
+    /// First step (s); `None`: the stability limit times 0.1.
+    pub initial_dt: Option<f64>,
+    /// Smallest step before the run stops with an error (s).
+    pub min_dt: f64,
+    /// Quadratic artificial-viscosity coefficient $c_q$ (1.2, Abaqus/Explicit's default $b_2$).
+    pub quadratic_viscosity: f64,
+    /// Linear artificial-viscosity coefficient $c_l$ (0.06, Abaqus/Explicit's default $b_1$).
+    pub linear_viscosity: f64,
+    /// Mixed-cell closure.
+    pub closure: MixedCellClosure,
+    /// Materials whose volume fraction falls below this are moved to the
+    /// face neighbour holding most of them (mass and energy conserved); 1e-8.
+    pub min_fraction: f64,
+    /// Second-order (limited) remap; `false` gives first-order donor cell.
+    pub second_order: bool,
+    /// Puts the kinetic energy the momentum remap loses into internal energy (DeBar).
+    pub kinetic_energy_fix: bool,
+}
+
+impl Default for HydroParams {
+    fn default() -> Self {
+        Self {
+            cfl: 0.5,
+            advection_cfl: 0.5,
+            volume_change: 0.25,
+            growth: 1.5,
+            initial_dt: None,
+            min_dt: 1e-30,
+            quadratic_viscosity: 1.2,
+            linear_viscosity: 0.06,
+            closure: MixedCellClosure::VolumeWeighted,
+            min_fraction: 1e-8,
+            second_order: true,
+            kinetic_energy_fix: true,
+        }
+    }
+}
+
+impl HydroParams {
+    /// Checks every parameter's range.
+    pub fn validate(&self) -> Result<(), HydroError> {
+        let check = |name, v: f64, ok: bool, range| {
+            if ok && v.is_finite() { Ok(()) } else { Err(HydroError::invalid(name, v, range)) }
+        };
+        check("cfl", self.cfl, self.cfl > 0.0 && self.cfl <= 1.0, "(0, 1]")?;
+        check("advection_cfl", self.advection_cfl, self.advection_cfl > 0.0 && self.advection_cfl <= 1.0, "(0, 1]")?;
+        check("volume_change", self.volume_change, self.volume_change > 0.0 && self.volume_change < 1.0, "(0, 1)")?;
+        check("growth", self.growth, self.growth >= 1.0, ">= 1")?;
+        if let Some(dt) = self.initial_dt {
+            check("initial_dt", dt, dt > 0.0, "> 0")?;
+        }
+        check("min_dt", self.min_dt, self.min_dt >= 0.0, ">= 0")?;
+        check("quadratic_viscosity", self.quadratic_viscosity, self.quadratic_viscosity >= 0.0, ">= 0")?;
+        check("linear_viscosity", self.linear_viscosity, self.linear_viscosity >= 0.0, ">= 0")?;
+        check("min_fraction", self.min_fraction, self.min_fraction >= 0.0 && self.min_fraction < 0.5, "[0, 0.5)")?;
+        if let MixedCellClosure::PressureEquilibrium { tolerance, max_iterations } = self.closure {
+            check("closure tolerance", tolerance, tolerance > 0.0 && tolerance < 1.0, "(0, 1)")?;
+            if max_iterations == 0 {
+                return Err(HydroError::invalid("closure max_iterations", 0.0, ">= 1"));
+            }
+        }
+        Ok(())
+    }
+}
