@@ -7,6 +7,10 @@ use super::{Hydro, HydroError, MixedCellClosure, pad};
 /// Materials below this volume fraction do not enter the cell's sound speed (the time step).
 const SOUND_SPEED_FRACTION: f64 = 1e-6;
 
+/// Materials below this volume fraction take no part in the pressure
+/// relaxation (passive; `../shared/reference/hydro-methods.md` §3).
+const PASSIVE: f64 = 1e-6;
+
 impl<const D: usize> Hydro<D> {
     fn material_error(&self, c: usize, k: usize, source: crate::materials::MaterialError) -> HydroError {
         HydroError::Material {
@@ -37,8 +41,8 @@ impl<const D: usize> Hydro<D> {
                 }
                 let rho = m.mass[c] / m.volume[c];
                 let e = m.energy[c];
-                let p = self.phases[k].pressure(rho, e).map_err(|s| self.material_error(c, k, s))?;
-                let cs = self.phases[k].sound_speed(rho, e).map_err(|s| self.material_error(c, k, s))?;
+                let (p, cs) =
+                    self.phases[k].pressure_and_sound_speed(rho, e).map_err(|s| self.material_error(c, k, s))?;
                 self.work.material_pressure[k][c] = p;
                 p_cell += m.volume[c] / total * p;
                 // Slivers (below 1e-6 of the cell) do not set the time step.
@@ -52,15 +56,17 @@ impl<const D: usize> Hydro<D> {
         Ok(())
     }
 
-    /// Pressure-equilibrium relaxation of cell `c` among its non-void materials.
+    /// Pressure-equilibrium relaxation of cell `c` among its non-void materials
+    /// of volume fraction at least [`PASSIVE`].
     fn relax(&mut self, c: usize, tolerance: f64, max_iterations: usize) -> Result<(), HydroError> {
         const MAX: usize = 8;
         let nm = self.phases.len();
-        let active: usize = (0..nm)
-            .filter(|&k| {
-                !self.phases[k].is_void() && self.materials[k].volume[c] > 0.0 && self.materials[k].mass[c] > 0.0
-            })
-            .count();
+        let v_cell = self.work.eulerian_volume[c];
+        let takes_part = |h: &Self, k: usize| {
+            let m = &h.materials[k];
+            !h.phases[k].is_void() && m.volume[c] >= PASSIVE * v_cell && m.mass[c] > 0.0
+        };
+        let active: usize = (0..nm).filter(|&k| takes_part(self, k)).count();
         if active < 2 {
             return Ok(());
         }
@@ -75,53 +81,63 @@ impl<const D: usize> Hydro<D> {
         let mut b = [0.0; MAX];
         let mut spread = f64::INFINITY;
         for _ in 0..max_iterations {
-            let (mut num, mut den, mut b_min) = (0.0, 0.0, f64::INFINITY);
+            let (mut num, mut den, mut b_min, mut b_max) = (0.0, 0.0, f64::INFINITY, 0.0f64);
             for k in 0..nm {
-                let m = &self.materials[k];
-                if self.phases[k].is_void() || m.volume[c] <= 0.0 || m.mass[c] <= 0.0 {
+                if !takes_part(self, k) {
                     b[k] = 0.0;
                     continue;
                 }
+                let m = &self.materials[k];
                 let rho = m.mass[c] / m.volume[c];
-                p[k] = self.phases[k].pressure(rho, m.energy[c]).map_err(|s| self.material_error(c, k, s))?;
-                let cs = self.phases[k].sound_speed(rho, m.energy[c]).map_err(|s| self.material_error(c, k, s))?;
+                let (pk, cs) = self.phases[k]
+                    .pressure_and_sound_speed(rho, m.energy[c])
+                    .map_err(|s| self.material_error(c, k, s))?;
+                p[k] = pk;
                 b[k] = rho * cs * cs;
                 b_min = b_min.min(b[k]);
+                b_max = b_max.max(b[k]);
                 num += m.volume[c] * p[k] / b[k];
                 den += m.volume[c] / b[k];
             }
             let p_bar = num / den;
             spread = (0..nm).filter(|&k| b[k] > 0.0).map(|k| (p[k] - p_bar).abs()).fold(0.0, f64::max);
-            if spread <= tolerance * (p_bar.abs() + 1e-6 * b_min) {
+            // The floor 64 eps B_max is the round-off of the stiffest material's pressure.
+            if spread <= tolerance * (p_bar.abs() + 1e-6 * b_min) + 64.0 * f64::EPSILON * b_max {
                 return Ok(());
             }
-            // Volume changes, clamped to half the volume, balanced to sum to zero.
+            // Volume changes, clamped to half the volume; the softest material
+            // (largest V/B) takes minus the sum of the others, so they add up to
+            // zero even where its own change is below its volume's round-off.
             let mut dv = [0.0; MAX];
-            let (mut pos, mut neg) = (0.0, 0.0);
+            let mut soft = 0;
+            let mut others = 0.0;
             for k in 0..nm {
                 if b[k] > 0.0 {
                     let v = self.materials[k].volume[c];
                     dv[k] = (v * (p[k] - p_bar) / b[k]).clamp(-0.5 * v, 0.5 * v);
-                    if dv[k] > 0.0 {
-                        pos += dv[k];
-                    } else {
-                        neg -= dv[k];
+                    if b[soft] == 0.0 || v / b[k] > self.materials[soft].volume[c] / b[soft] {
+                        soft = k;
                     }
                 }
             }
-            let (sp, sn) = if pos > neg {
-                (neg / pos, 1.0)
-            } else if neg > 0.0 {
-                (1.0, pos / neg)
-            } else {
-                (1.0, 1.0)
-            };
+            for k in 0..nm {
+                if b[k] > 0.0 && k != soft {
+                    others += dv[k];
+                }
+            }
+            let v_soft = self.materials[soft].volume[c];
+            let scale = if others.abs() > 0.5 * v_soft { 0.5 * v_soft / others.abs() } else { 1.0 };
+            for k in 0..nm {
+                if b[k] > 0.0 && k != soft {
+                    dv[k] *= scale;
+                }
+            }
+            dv[soft] = -others * scale;
             for k in 0..nm {
                 if b[k] > 0.0 {
-                    let dvk = dv[k] * if dv[k] > 0.0 { sp } else { sn };
                     let m = &mut self.materials[k];
-                    m.energy[c] -= p_bar * dvk / m.mass[c];
-                    m.volume[c] += dvk;
+                    m.energy[c] -= p_bar * dv[k] / m.mass[c];
+                    m.volume[c] += dv[k];
                 }
             }
         }

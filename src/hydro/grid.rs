@@ -33,7 +33,7 @@ pub enum Geometry {
 }
 
 /// A fixed Cartesian grid of `cells[d]` boxes per direction on `[lower, upper]`.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, PartialEq)]
 pub struct HydroGrid<const D: usize> {
     lower: [f64; D],
     upper: [f64; D],
@@ -42,6 +42,24 @@ pub struct HydroGrid<const D: usize> {
     geometry: Geometry,
     cell_stride: [usize; D],
     node_stride: [usize; D],
+    /// Multi-indices of the cells and nodes (the hot loops look them up instead of dividing).
+    cell_table: Vec<[usize; D]>,
+    node_table: Vec<[usize; D]>,
+    /// Face node weights per direction, indexed `(i_0 + 1) 2^D + bits` (i_0 = -1 ..= n_0).
+    weights: Vec<Vec<f64>>,
+    /// Multi-indices of the faces normal to each direction.
+    face_table: Vec<Vec<[usize; D]>>,
+}
+
+impl<const D: usize> std::fmt::Debug for HydroGrid<D> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("HydroGrid")
+            .field("lower", &self.lower)
+            .field("upper", &self.upper)
+            .field("cells", &self.cells)
+            .field("geometry", &self.geometry)
+            .finish()
+    }
 }
 
 impl<const D: usize> HydroGrid<D> {
@@ -78,7 +96,65 @@ impl<const D: usize> HydroGrid<D> {
             cell_stride[d] = cell_stride[d - 1] * cells[d - 1];
             node_stride[d] = node_stride[d - 1] * (cells[d - 1] + 1);
         }
-        Ok(Self { lower, upper, cells, h, geometry, cell_stride, node_stride })
+        let mut grid = Self {
+            lower,
+            upper,
+            cells,
+            h,
+            geometry,
+            cell_stride,
+            node_stride,
+            cell_table: Vec::new(),
+            node_table: Vec::new(),
+            weights: Vec::new(),
+            face_table: Vec::new(),
+        };
+        let nodes: [usize; D] = std::array::from_fn(|d| cells[d] + 1);
+        grid.cell_table =
+            (0..grid.num_cells()).map(|c| std::array::from_fn(|d| (c / cell_stride[d]) % cells[d])).collect();
+        grid.node_table =
+            (0..grid.num_nodes()).map(|p| std::array::from_fn(|d| (p / node_stride[d]) % nodes[d])).collect();
+        grid.weights = (0..D)
+            .map(|d| {
+                let mut w = Vec::with_capacity((cells[0] + 2) << D);
+                for i0 in -1..=cells[0] as isize {
+                    for bits in 0..(1usize << D) {
+                        let mut i = [0isize; D];
+                        i[0] = i0;
+                        w.push(grid.compute_weight(i, d, bits));
+                    }
+                }
+                w
+            })
+            .collect();
+        grid.face_table = (0..D)
+            .map(|d| {
+                let dims: [usize; D] = std::array::from_fn(|e| cells[e] + usize::from(e == d));
+                let count: usize = dims.iter().product();
+                (0..count)
+                    .map(|f| {
+                        let mut r = f;
+                        std::array::from_fn(|e| {
+                            let j = r % dims[e];
+                            r /= dims[e];
+                            j
+                        })
+                    })
+                    .collect()
+            })
+            .collect();
+        Ok(grid)
+    }
+
+    /// Multi-index of face `f` normal to `d` (`j_d` in `0..=n_d`, cell indices elsewhere).
+    #[inline]
+    pub fn face_multi(&self, d: usize, f: usize) -> [usize; D] {
+        self.face_table[d][f]
+    }
+
+    /// Number of faces normal to `d`.
+    pub fn num_faces(&self, d: usize) -> usize {
+        self.face_table[d].len()
     }
 
     /// Lower corner of the box.
@@ -114,16 +190,18 @@ impl<const D: usize> HydroGrid<D> {
         (0..D).map(|d| i[d] * self.cell_stride[d]).sum()
     }
     /// Multi-index of cell `c`.
+    #[inline]
     pub fn cell_multi(&self, c: usize) -> [usize; D] {
-        std::array::from_fn(|d| (c / self.cell_stride[d]) % self.cells[d])
+        self.cell_table[c]
     }
     /// Linear index of node `i`.
     pub fn node_index(&self, i: [usize; D]) -> usize {
         (0..D).map(|d| i[d] * self.node_stride[d]).sum()
     }
     /// Multi-index of node `p`.
+    #[inline]
     pub fn node_multi(&self, p: usize) -> [usize; D] {
-        std::array::from_fn(|d| (p / self.node_stride[d]) % (self.cells[d] + 1))
+        self.node_table[p]
     }
     /// Stride between neighbouring cells in direction `d`.
     pub fn cell_stride(&self, d: usize) -> usize {
@@ -153,8 +231,13 @@ impl<const D: usize> HydroGrid<D> {
     /// The weight of corner `bits` (bit `e` set: the node on the high side in
     /// direction `e`) of cell `i` on the cell's face normal to `d` that
     /// contains it; see the module docs. Ghost cells (one outside) use their
-    /// mirrored geometry's formula.
+    /// geometry's formula. Only `i[0]` matters (the radius in r–z).
+    #[inline]
     pub fn face_node_weight(&self, i: [isize; D], d: usize, bits: usize) -> f64 {
+        self.weights[d][(((i[0] + 1) as usize) << D) + bits]
+    }
+
+    fn compute_weight(&self, i: [isize; D], d: usize, bits: usize) -> f64 {
         match self.geometry {
             Geometry::Planar => {
                 let mut a = 1.0;

@@ -6,15 +6,9 @@ use super::solver::face_count;
 use super::{BoxBoundaries, BoxBoundary, Hydro, HydroError, HydroGrid, StepLimit, pad};
 
 /// Multi-index of face `f` normal to `d` (face `j_d` in `0..=n_d`, cells elsewhere).
+#[inline]
 pub(super) fn face_multi<const D: usize>(grid: &HydroGrid<D>, d: usize, f: usize) -> [usize; D] {
-    let cells = grid.cells();
-    let mut r = f;
-    std::array::from_fn(|e| {
-        let n = cells[e] + usize::from(e == d);
-        let j = r % n;
-        r /= n;
-        j
-    })
+    grid.face_multi(d, f)
 }
 
 /// Linear index of the face with multi-index `j` normal to `d`.

@@ -14,9 +14,11 @@ pub enum MixedCellClosure {
     /// and $\bar p = \sum (V_k p_k/B_k)/\sum(V_k/B_k)$, each step clamped to half
     /// the volume, energy exchanged as $-\bar p\,\Delta V_k$ (Miller & Puckett,
     /// JCP 128 (1996) 134), iterated until
-    /// $\max_k|p_k - \bar p| \le$ `tolerance` $(|\bar p| + p_\mathrm{ref})$ with
-    /// $p_\mathrm{ref} = \min_k B_k\cdot 10^{-6}$; not converging in
-    /// `max_iterations` is an error. Void takes no part (its volume stays).
+    /// $\max_k|p_k - \bar p| \le$ `tolerance` $(|\bar p| + p_\mathrm{ref}) + 64\,\epsilon\max_k B_k$ with
+    /// $p_\mathrm{ref} = \min_k B_k\cdot 10^{-6}$ (the last term is the round-off
+    /// of the stiffest material's pressure, $\epsilon$ the machine epsilon); not converging in
+    /// `max_iterations` is an error. Void and materials below a volume fraction
+    /// of 1e-6 take no part (their volumes stay).
     PressureEquilibrium {
         /// Relative tolerance.
         tolerance: f64,
@@ -26,9 +28,9 @@ pub enum MixedCellClosure {
 }
 
 impl MixedCellClosure {
-    /// Pressure equilibrium to 1e-8 in at most 50 iterations.
+    /// Pressure equilibrium to a relative 1e-6 in at most 100 iterations.
     pub fn pressure_equilibrium() -> Self {
-        Self::PressureEquilibrium { tolerance: 1e-8, max_iterations: 50 }
+        Self::PressureEquilibrium { tolerance: 1e-6, max_iterations: 100 }
     }
 }
 

@@ -60,7 +60,7 @@ impl<const D: usize> Hydro<D> {
     /// before the sweep, with the cell index clamped into the grid.
     fn cumulative_fraction(&self, c: usize, level: usize) -> f64 {
         let pre = &self.work.volume_pre;
-        let total: f64 = pre.iter().map(|v| v[c]).sum();
+        let total = self.work.volume_total[c];
         if total <= 0.0 {
             return 0.0;
         }
@@ -83,10 +83,13 @@ impl<const D: usize> Hydro<D> {
     fn material_volume_fluxes(&self, donor: usize, d: usize, high: bool, flux: f64, ghost: bool, out: &mut [f64]) {
         let nm = self.phases.len();
         let pre = &self.work.volume_pre;
-        let total: f64 = pre.iter().map(|v| v[donor]).sum();
-        let present = (0..nm).filter(|&k| pre[k][donor] > 0.0).count();
+        let total = self.work.volume_total[donor];
         out.iter_mut().for_each(|x| *x = 0.0);
-        if present <= 1 || ghost {
+        if let Some(k) = self.work.only_material[donor] {
+            out[k] = flux;
+            return;
+        }
+        if ghost {
             for k in 0..nm {
                 out[k] = flux * pre[k][donor] / total;
             }
@@ -147,6 +150,21 @@ impl<const D: usize> Hydro<D> {
             let (pre, vol) = (&mut self.work.volume_pre[k], &self.materials[k].volume);
             pre.copy_from_slice(vol);
         }
+        for c in 0..nc {
+            let mut total = 0.0;
+            let mut only = None;
+            let mut count = 0;
+            for k in 0..nm {
+                let v = self.work.volume_pre[k][c];
+                total += v;
+                if v > 0.0 {
+                    count += 1;
+                    only = Some(k);
+                }
+            }
+            self.work.volume_total[c] = total;
+            self.work.only_material[c] = if count == 1 { only } else { None };
+        }
         let cells = self.grid.cells();
         let stride = self.grid.cell_stride(d);
         let nf = face_count(&self.grid, d);
@@ -196,10 +214,8 @@ impl<const D: usize> Hydro<D> {
                 let e_d = m.energy[donor];
                 let mut rho_face = rho_d;
                 let mut e_face = e_d;
-                let neighbours_hold = |c: usize| {
-                    let t: f64 = self.work.volume_pre.iter().map(|v| v[c]).sum();
-                    t > 0.0 && pre[c] / t >= PRESENT
-                };
+                let totals = &self.work.volume_total;
+                let neighbours_hold = |c: usize| totals[c] > 0.0 && pre[c] >= PRESENT * totals[c];
                 let second = self.params.second_order
                     && !ghost
                     && acceptor.is_some_and(|a| a != donor && neighbours_hold(a))
@@ -283,133 +299,103 @@ impl<const D: usize> Hydro<D> {
     }
 
     /// One sweep of the node momentum in direction `d` on the dual grid, and
-    /// the kinetic-energy fix.
+    /// the kinetic-energy fix. The dual face above node $p$ (towards $p + e_d$)
+    /// cuts the cells with $i_d = n_d$; its mass flux is $2^{-D}$ times the sum,
+    /// over those cells, of the mass fluxes through their two faces normal to
+    /// $d$ (CloverLeaf's `advec_mom` node flux). Outside the grid, the dual
+    /// face's flux is that of the boundary face (counted twice), so node masses
+    /// stay the corner sums of the cell masses.
     fn sweep_nodes(&mut self, d: usize) {
         let cells = self.grid.cells();
-        let nodes: [usize; D] = std::array::from_fn(|e| cells[e] + 1);
+        let nc = self.grid.num_cells();
         let nn = self.grid.num_nodes();
-        let corners = (1usize << D) as f64;
-        // Dual faces: node multi-index with the d-component k in 0..=n_d+1.
-        let dual_dims: [usize; D] = std::array::from_fn(|e| if e == d { cells[e] + 2 } else { nodes[e] });
-        let dual_index = |j: [usize; D]| {
-            let mut idx = 0;
-            let mut s = 1;
-            for e in 0..D {
-                idx += j[e] * s;
-                s *= dual_dims[e];
-            }
-            idx
-        };
-        let n_dual: usize = dual_dims.iter().product();
-        for q in 0..n_dual {
-            let mut r = q;
-            let j: [usize; D] = std::array::from_fn(|e| {
-                let x = r % dual_dims[e];
-                r /= dual_dims[e];
-                x
-            });
-            // Sum of the mass fluxes of the faces of the cells the dual face cuts.
-            let mut g = 0.0;
-            for t in 0..(1usize << D) {
-                if (t >> d) & 1 == 1 {
-                    continue;
-                }
-                let mut cell = [0usize; D];
-                let mut inside = true;
-                for e in 0..D {
-                    if e == d {
-                        continue;
-                    }
-                    let i = j[e] as isize - 1 + ((t >> e) & 1) as isize;
-                    if i < 0 || i >= cells[e] as isize {
-                        inside = false;
-                    } else {
-                        cell[e] = i as usize;
-                    }
-                }
-                if !inside {
-                    continue;
-                }
-                let k = j[d];
-                let (fa, fb) = if k == 0 {
-                    (0, 0)
-                } else if k == cells[d] + 1 {
-                    (cells[d], cells[d])
-                } else {
-                    (k - 1, k)
-                };
-                let mut ja = cell;
-                ja[d] = fa;
-                let mut jb = cell;
-                jb[d] = fb;
-                g += self.work.mass_flux[face_index(&self.grid, d, ja)]
-                    + self.work.mass_flux[face_index(&self.grid, d, jb)];
-            }
-            self.work.dual_flux[q].0 = g / corners;
+        let corners = 1usize << D;
+        let inv = 1.0 / corners as f64;
+        let cstride = self.grid.cell_stride(d);
+        let nstride = self.grid.node_stride(d);
+        // Cell masses and the sums of the mass fluxes through each cell's two faces normal to d.
+        for c in 0..nc {
+            self.work.cell_mass[c] = self.materials.iter().map(|m| m.mass[c]).sum();
+            let lo = face_index(&self.grid, d, self.grid.cell_multi(c));
+            let f = &self.work.mass_flux;
+            self.work.cell_flux_sum[c] = (f[lo], f[lo + cstride]);
         }
-        // Node masses after the cell sweep, and before it.
+        // Node masses after the sweep, dual fluxes above each node and below the bottom nodes.
         for p in 0..nn {
             let n = self.grid.node_multi(p);
-            let post = self.node_mass_of(p);
-            let mut lo = n;
-            let mut hi = n;
-            hi[d] += 1;
-            lo[d] = n[d];
-            let g_down = self.work.dual_flux[dual_index(lo)].0;
-            let g_up = self.work.dual_flux[dual_index(hi)].0;
-            self.work.node_mass[p] = post;
-            self.work.node_mass_pre[p] = post - g_down + g_up;
-            // The velocities before the sweep.
+            let (mut m, mut up, mut bottom) = (0.0, 0.0, 0.0);
+            'corners: for b in 0..corners {
+                let mut c = 0;
+                for e in 0..D {
+                    let i = n[e] as isize - 1 + ((b >> e) & 1) as isize;
+                    if i < 0 || i >= cells[e] as isize {
+                        continue 'corners;
+                    }
+                    c += i as usize * self.grid.cell_stride(e);
+                }
+                m += self.work.cell_mass[c];
+                let (f_lo, f_hi) = self.work.cell_flux_sum[c];
+                if (b >> d) & 1 == 1 {
+                    // The cell above the node in d: the dual face above cuts it.
+                    up += f_lo + f_hi;
+                    if n[d] == 0 {
+                        bottom += 2.0 * f_lo;
+                    }
+                } else if n[d] == cells[d] {
+                    up += 2.0 * f_hi;
+                }
+            }
+            self.work.node_mass[p] = m * inv;
+            self.work.dual_flux[p].0 = up * inv;
+            self.work.node_scratch[p] = bottom * inv;
             self.work.half_velocity[p] = self.velocity[p];
         }
-        // Momentum and kinetic-energy fluxes on the dual faces.
-        let stride = self.grid.node_stride(d);
-        for q in 0..n_dual {
-            let g = self.work.dual_flux[q].0;
+        for p in 0..nn {
+            let n = self.grid.node_multi(p);
+            let down = if n[d] == 0 { self.work.node_scratch[p] } else { self.work.dual_flux[p - nstride].0 };
+            self.work.node_mass_pre[p] = self.work.node_mass[p] - down + self.work.dual_flux[p].0;
+        }
+        // Momentum and kinetic-energy fluxes through the dual face above each node.
+        let second_order = self.params.second_order;
+        for p in 0..nn {
+            let g = self.work.dual_flux[p].0;
             if g == 0.0 {
-                self.work.dual_flux[q].1 = [0.0; D];
-                self.work.dual_flux[q].2 = 0.0;
+                self.work.dual_flux[p].1 = [0.0; D];
+                self.work.dual_flux[p].2 = 0.0;
                 continue;
             }
-            let mut r = q;
-            let j: [usize; D] = std::array::from_fn(|e| {
-                let x = r % dual_dims[e];
-                r /= dual_dims[e];
-                x
-            });
-            let k = j[d];
-            let mut base = j;
-            base[d] = 0;
-            let node0 = self.grid.node_index(base);
-            let at = |m: isize| node0 + (m.clamp(0, cells[d] as isize) as usize) * stride;
-            // Donor node, the one upwind of it, the acceptor.
-            let (donor, up, acc) = if g > 0.0 {
-                (k as isize - 1, k as isize - 2, k as isize)
+            let nd = self.grid.node_multi(p)[d];
+            let (donor, up, acc) = if nd == cells[d] {
+                (p, p, p)
+            } else if g > 0.0 {
+                (p, if nd > 0 { p - nstride } else { p }, p + nstride)
             } else {
-                (k as isize, k as isize + 1, k as isize - 1)
+                (p + nstride, if nd + 1 < cells[d] { p + 2 * nstride } else { p + nstride }, p)
             };
-            let (pd, pu, pa) = (at(donor), at(up), at(acc));
             let u = &self.work.half_velocity;
-            let m_pre = self.work.node_mass_pre[pd];
+            let m_pre = self.work.node_mass_pre[donor];
             let sigma = if m_pre > 0.0 { (g.abs() / m_pre).min(1.0) } else { 1.0 };
-            let second = self.params.second_order && pu != pd && pa != pd;
+            let second = second_order && up != donor && acc != donor;
             let face: [f64; D] = std::array::from_fn(|c| {
-                let base = u[pd][c];
-                if second { base + limited(sigma, u[pu][c], base, u[pa][c]) } else { base }
+                let base = u[donor][c];
+                if second { base + limited(sigma, u[up][c], base, u[acc][c]) } else { base }
             });
-            self.work.dual_flux[q].1 = face.map(|x| g * x);
-            self.work.dual_flux[q].2 = 0.5 * g * face.iter().map(|x| x * x).sum::<f64>();
+            self.work.dual_flux[p].1 = face.map(|x| g * x);
+            self.work.dual_flux[p].2 = 0.5 * g * face.iter().map(|x| x * x).sum::<f64>();
         }
         for p in 0..nn {
             let n = self.grid.node_multi(p);
-            let mut lo = n;
-            let mut hi = n;
-            hi[d] += 1;
-            lo[d] = n[d];
-            let (_, mom_in, ke_in) = self.work.dual_flux[dual_index(lo)];
-            let (_, mom_out, ke_out) = self.work.dual_flux[dual_index(hi)];
-            let (m_pre, m_post) = (self.work.node_mass_pre[p], self.work.node_mass[p]);
             let u_pre = self.work.half_velocity[p];
+            let (mom_in, ke_in) = if n[d] == 0 {
+                // Through the bottom of the grid, with the node's own velocity (zero gradient).
+                let g = self.work.node_scratch[p];
+                (u_pre.map(|x| g * x), 0.5 * g * u_pre.iter().map(|x| x * x).sum::<f64>())
+            } else {
+                let (_, mom, ke) = self.work.dual_flux[p - nstride];
+                (mom, ke)
+            };
+            let (_, mom_out, ke_out) = self.work.dual_flux[p];
+            let (m_pre, m_post) = (self.work.node_mass_pre[p], self.work.node_mass[p]);
             let ke_pre = 0.5 * m_pre * u_pre.iter().map(|x| x * x).sum::<f64>();
             let u_post: [f64; D] = if m_post > 0.0 {
                 std::array::from_fn(|c| (m_pre * u_pre[c] + mom_in[c] - mom_out[c]) / m_post)

@@ -35,7 +35,7 @@ pub(super) struct Work<const D: usize> {
     pub strength_flux: Vec<Vec<[f64; 8]>>,
     /// Total mass flux per face of the current sweep.
     pub mass_flux: Vec<f64>,
-    /// Dual-face mass, momentum and kinetic-energy fluxes of the current sweep.
+    /// Mass, momentum and kinetic-energy fluxes through the dual face above each node.
     pub dual_flux: Vec<(f64, [f64; D], f64)>,
     /// Node masses before a sweep.
     pub node_mass_pre: Vec<f64>,
@@ -47,6 +47,16 @@ pub(super) struct Work<const D: usize> {
     pub volume_pre: Vec<Vec<f64>>,
     /// Per-material scratch of one face.
     pub scratch: Vec<f64>,
+    /// Cell masses (all materials).
+    pub cell_mass: Vec<f64>,
+    /// Per cell, the mass fluxes through its low and high faces of the current sweep.
+    pub cell_flux_sum: Vec<(f64, f64)>,
+    /// Per node scratch (the dual flux below the bottom nodes).
+    pub node_scratch: Vec<f64>,
+    /// Cell volumes before the current sweep (all materials).
+    pub volume_total: Vec<f64>,
+    /// The material of a cell holding only one before the current sweep.
+    pub only_material: Vec<Option<usize>>,
 }
 
 /// An Eulerian multi-material hydrodynamics run on a fixed grid.
@@ -120,7 +130,6 @@ impl<const D: usize> Hydro<D> {
         let nm = phases.len();
         let faces: [Vec<f64>; D] = std::array::from_fn(|d| vec![0.0; face_count(&grid, d)]);
         let max_faces = (0..D).map(|d| face_count(&grid, d)).max().unwrap_or(0);
-        let max_dual = (0..D).map(|d| (grid.cells()[d] + 2) * nn / (grid.cells()[d] + 1)).max().unwrap_or(0);
         let eulerian_volume = grid.cell_multis().map(|i| grid.cell_volume(i.map(|x| x as isize))).collect();
         let work = Work {
             pressure: vec![0.0; nc],
@@ -139,12 +148,17 @@ impl<const D: usize> Hydro<D> {
                 .map(|p| if p.has_strength() { vec![[0.0; 8]; max_faces] } else { Vec::new() })
                 .collect(),
             mass_flux: vec![0.0; max_faces],
-            dual_flux: vec![(0.0, [0.0; D], 0.0); max_dual],
+            dual_flux: vec![(0.0, [0.0; D], 0.0); nn],
             node_mass_pre: vec![0.0; nn],
             node_deficit: vec![0.0; nn],
             eulerian_volume,
             volume_pre: vec![vec![0.0; nc]; nm],
             scratch: vec![0.0; nm],
+            cell_mass: vec![0.0; nc],
+            cell_flux_sum: vec![(0.0, 0.0); nc],
+            node_scratch: vec![0.0; nn],
+            volume_total: vec![0.0; nc],
+            only_material: vec![None; nc],
         };
         Ok(Self {
             grid,

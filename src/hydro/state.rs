@@ -41,11 +41,11 @@ impl Phase {
             Self::Void => Ok(0.0),
         }
     }
-    /// Sound speed (m/s); zero for void.
-    pub(crate) fn sound_speed(&self, rho: f64, e: f64) -> Result<f64, MaterialError> {
+    /// Pressure (Pa) and sound speed (m/s); zeros for void.
+    pub(crate) fn pressure_and_sound_speed(&self, rho: f64, e: f64) -> Result<(f64, f64), MaterialError> {
         match self {
-            Self::Material(m) => m.eos.sound_speed(rho, e),
-            Self::Void => Ok(0.0),
+            Self::Material(m) => m.eos.pressure_and_sound_speed(rho, e),
+            Self::Void => Ok((0.0, 0.0)),
         }
     }
     /// Temperature (K) where the EOS defines it.

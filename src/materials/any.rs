@@ -52,6 +52,9 @@ impl EquationOfState for AnyEos {
     fn sound_speed(&self, rho: f64, e: f64) -> Result<f64, MaterialError> {
         each_eos!(self, m => m.sound_speed(rho, e))
     }
+    fn pressure_and_sound_speed(&self, rho: f64, e: f64) -> Result<(f64, f64), MaterialError> {
+        each_eos!(self, m => m.pressure_and_sound_speed(rho, e))
+    }
     fn temperature(&self, rho: f64, e: f64) -> Result<Option<f64>, MaterialError> {
         each_eos!(self, m => m.temperature(rho, e))
     }

@@ -25,23 +25,31 @@ pub trait EquationOfState: Send + Sync {
         let p = self.pressure(rho, e)?;
         let dp_drho = self.pressure(Dual64::new(rho, 1.0), Dual64::from(e))?.eps;
         let dp_de = self.pressure(Dual64::from(rho), Dual64::new(e, 1.0))?.eps;
-        let c2 = dp_drho + p / (rho * rho) * dp_de;
-        if c2 > 0.0 && c2.is_finite() {
-            Ok(c2.sqrt())
-        } else {
-            Err(MaterialError::OutOfDomain {
-                material: self.name().into(),
-                reason: format!("no real sound speed (c^2 = {c2:e})"),
-                density: rho,
-                energy: e,
-            })
-        }
+        real_sound_speed(self.name(), dp_drho + p / (rho * rho) * dp_de, rho, e)
+    }
+    /// Pressure and sound speed together: one evaluation of the pressure and
+    /// one forward-mode derivative along $(1, p/\rho^2)$ in $(\rho, e)$,
+    /// which is $c^2$ (the same quantity as [`EquationOfState::sound_speed`],
+    /// in two evaluations instead of three).
+    fn pressure_and_sound_speed(&self, rho: f64, e: f64) -> Result<(f64, f64), MaterialError> {
+        let p = self.pressure(rho, e)?;
+        let c2 = self.pressure(Dual64::new(rho, 1.0), Dual64::new(e, p / (rho * rho)))?.eps;
+        Ok((p, real_sound_speed(self.name(), c2, rho, e)?))
     }
     /// Temperature (K), where the model defines it (`Ok(None)` where it does
     /// not); an error where the state is outside the model's domain, so a
     /// returned temperature is always positive.
     fn temperature(&self, _rho: f64, _e: f64) -> Result<Option<f64>, MaterialError> {
         Ok(None)
+    }
+}
+
+/// $c = \sqrt{c^2}$, or an error where $c^2$ is not positive and finite.
+fn real_sound_speed(name: &str, c2: f64, rho: f64, e: f64) -> Result<f64, MaterialError> {
+    if c2 > 0.0 && c2.is_finite() {
+        Ok(c2.sqrt())
+    } else {
+        Err(out_of_domain(name, format!("no real sound speed (c^2 = {c2:e})"), rho, e))
     }
 }
 
@@ -334,5 +342,22 @@ mod tests {
         assert!(cu.pressure(-1.0, 0.0).is_err());
         let jh = Jh2Polynomial { name: "x".into(), rho0: 3000.0, k1: 2e11, k2: 1e11, k3: 0.0 };
         assert!((jh.sound_speed(3000.0, 0.0).unwrap() - (2e11f64 / 3000.0).sqrt()).abs() < 1e-6);
+    }
+
+    #[test]
+    fn the_one_pass_sound_speed_equals_the_three_evaluation_one() {
+        let cu =
+            MieGruneisen { name: "Cu".into(), rho0: 8930.0, c0: 3940.0, s: 1.489, gamma0: 2.02, cv: 383.0, t0: 298.0 };
+        let sg = StiffenedGas { name: "water".into(), gamma: 4.4, p_inf: 6e8, rho_ref: 1000.0 };
+        let g = IdealGasEos { gas: IdealGas::new(1.4, 287.04).unwrap(), rho_ref: 1.2 };
+        fn check<E: EquationOfState>(eos: &E, rho: f64, e: f64) {
+            let (p1, c1) = eos.pressure_and_sound_speed(rho, e).unwrap();
+            let (p, c) = (eos.pressure(rho, e).unwrap(), eos.sound_speed(rho, e).unwrap());
+            assert!((p1 - p).abs() <= 1e-14 * p.abs().max(1.0) && (c1 / c - 1.0).abs() < 1e-13, "{p1} {p} {c1} {c}");
+        }
+        check(&cu, 9500.0, 2e5);
+        check(&sg, 1010.0, 1.1e6);
+        check(&g, 1.2, 2.5e5);
+        assert!(g.pressure_and_sound_speed(1.2, 0.0).is_err(), "no sound speed in a gas at 0 K");
     }
 }

@@ -2,8 +2,10 @@
 //! verification problems with exact solutions, conservation, mixed cells,
 //! bad input and the extremes.
 
+mod bad_input;
 mod blast;
 mod common;
+mod extremes;
 mod flyer;
 mod mixed;
 mod scheme;
