@@ -44,6 +44,7 @@ mod boundary;
 mod closure;
 pub mod grid;
 mod lagrange;
+mod output;
 mod params;
 pub mod plic;
 mod remap;

@@ -8,4 +8,5 @@ mod common;
 mod extremes;
 mod flyer;
 mod mixed;
+mod output;
 mod scheme;
