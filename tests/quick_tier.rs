@@ -11,7 +11,7 @@ use kinspray_verification::drivers::{
     MeshSpec, ScalarCase, TubeFlux, run_shock_tube, scalar_convergence, shock_tube_cases,
 };
 use kinspray_verification::studies::{
-    AdamsOrder, Advection, BurgersMms, EulerMms, EulerVortex, FreeStream, Nozzle, NsExact, NsMms, RkOrder,
+    AdamsOrder, Advection, BurgersMms, EulerMms, EulerVortex, FreeStream, Hydro, Nozzle, NsExact, NsMms, RkOrder,
     ShockCapturing, ShockTubes,
 };
 use kinspray_verification::study::{Study, Tier};
@@ -195,6 +195,14 @@ fn shock_capturing() {
 }
 
 /// A constant state keeps a round-off residual (the study fails above 1e-12).
+/// The hydrocode (issue #15): Sod, Noh, water–air and disc-advection orders,
+/// decreasing errors, pinned L1 errors (the other measures are asserted in
+/// `tests/hydro/`).
+#[test]
+fn hydro() {
+    quick(&Hydro, true);
+}
+
 #[test]
 fn free_stream() {
     FreeStream.run(Tier::Quick).unwrap_or_else(|e| panic!("{e}"));

@@ -2,8 +2,7 @@
 //! a 100 GPa shock, slivers of volume fraction 1e-8; failures name the time,
 //! cell, material and state.
 
-use super::common::gas;
-use super::mixed::water;
+use super::common::{FLYER_TIME, flyer, flyer_measures, gas, water};
 use kinspray::hydro::{
     BoxBoundaries, BoxBoundary, CellFill, Geometry, Hydro, HydroError, HydroGrid, HydroParams, MixedCellClosure, Phase,
 };
@@ -60,10 +59,10 @@ fn a_hundred_gigapascal_copper_impact_stays_finite_and_on_the_hugoniot() {
     let v = 4000.0;
     let exact = flyer_plate(&cu.hugoniot(), &cu.hugoniot(), v).unwrap();
     assert!(exact.pressure > 1e11, "{}", exact.pressure);
-    let h = super::flyer::flyer_run(&cu, &cu, v, 300);
+    let h = flyer(&cu, &cu, v, 300).unwrap();
     assert!(all_finite(&h));
-    let xs = 2e-3 + exact.shock_velocity * 0.4e-6;
-    let (plateau, _) = super::flyer::plateau_and_shock(&h, 2e-3, xs);
+    let xs = 2e-3 + exact.shock_velocity * FLYER_TIME;
+    let (plateau, _) = flyer_measures(&h, xs);
     assert!((plateau / exact.pressure - 1.0).abs() < 2e-3, "{plateau:e} vs {:e}", exact.pressure);
 }
 

@@ -1,6 +1,6 @@
 //! VTK output that vtkio reads back, and checkpoints that resume bit for bit.
 
-use super::mixed::water_air;
+use super::common::{ball, water_air};
 use kinspray::hydro::MixedCellClosure;
 
 #[test]
@@ -11,11 +11,11 @@ fn a_resumed_run_is_bit_identical() {
     let closure = MixedCellClosure::pressure_equilibrium();
     // One run stopping at 100 us and going on to 150 us, and the same in two
     // processes' worth: a checkpoint at 100 us read into a fresh run.
-    let mut full = water_air(200, closure, 100e-6);
+    let mut full = water_air(200, closure, 100e-6).unwrap();
     full.run_to(150e-6).unwrap();
-    let first = water_air(200, closure, 100e-6);
+    let first = water_air(200, closure, 100e-6).unwrap();
     first.write_checkpoint(&path, "water-air").unwrap();
-    let mut second = water_air(200, closure, 1e-9);
+    let mut second = water_air(200, closure, 1e-9).unwrap();
     second.resume(&path).unwrap();
     assert_eq!(second.time(), first.time());
     second.run_to(150e-6).unwrap();
@@ -26,7 +26,7 @@ fn a_resumed_run_is_bit_identical() {
     }
     assert_eq!(second.stats().steps, full.stats().steps);
     // A run with other parameters refuses the file.
-    let mut other = water_air(100, closure, 1e-9);
+    let mut other = water_air(100, closure, 1e-9).unwrap();
     assert!(other.resume(&path).is_err());
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -37,7 +37,7 @@ fn vtk_output_holds_every_field_and_reads_back() {
     let dir = std::env::temp_dir().join(format!("kinspray-hydro-vtk-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("disc.vtu");
-    let h = super::mixed::disc(16);
+    let h = ball::<2>(16, 4).unwrap();
     h.write_vtu(&path).unwrap();
     let vtk = Vtk::import(&path).unwrap();
     let DataSet::UnstructuredGrid { pieces, .. } = vtk.data else { panic!("not an unstructured grid") };

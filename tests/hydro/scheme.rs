@@ -1,7 +1,7 @@
 //! The scheme on single-material problems with exact solutions: Sod, Noh
 //! (cylindrical, planar grid), and conservation.
 
-use super::common::{gas, noh, sod, sod_l1};
+use super::common::{gas, noh, noh_measures, sod, sod_l1};
 use kinspray::hydro::{BoxBoundaries, BoxBoundary, CellFill, Geometry, Hydro, HydroGrid, HydroParams};
 use kinspray::verify::least_squares_order;
 
@@ -10,7 +10,7 @@ fn sod_density_converges_at_first_order_and_conserves_mass_and_energy() {
     let ns = [50, 100, 200, 400];
     let mut errs = Vec::new();
     for n in ns {
-        let h = sod::<1>(n, HydroParams::default());
+        let h = sod::<1>(n, HydroParams::default()).unwrap();
         let (t0, t) = (h.initial_totals(), h.totals());
         assert!(((t.mass[0] - t0.mass[0]) / t0.mass[0]).abs() < 1e-13, "n {n}: mass");
         assert!(((t.energy() - t0.energy()) / t0.energy()).abs() < 1e-13, "n {n}: energy");
@@ -26,47 +26,23 @@ fn sod_density_converges_at_first_order_and_conserves_mass_and_energy() {
 
 #[test]
 fn sod_along_a_two_and_three_dimensional_grid_equals_the_one_dimensional_run() {
-    let one = sod_l1(&sod::<1>(100, HydroParams::default()));
-    let two = sod_l1(&sod::<2>(100, HydroParams::default()));
-    let three = sod_l1(&sod::<3>(100, HydroParams::default()));
+    let one = sod_l1(&sod::<1>(100, HydroParams::default()).unwrap());
+    let two = sod_l1(&sod::<2>(100, HydroParams::default()).unwrap());
+    let three = sod_l1(&sod::<3>(100, HydroParams::default()).unwrap());
     assert!((two / one - 1.0).abs() < 1e-10 && (three / one - 1.0).abs() < 1e-10, "{one} {two} {three}");
 }
 
 #[test]
 fn first_order_remap_is_more_diffusive_than_second_order() {
-    let second = sod_l1(&sod::<1>(200, HydroParams::default()));
-    let first = sod_l1(&sod::<1>(200, HydroParams { second_order: false, ..Default::default() }));
+    let second = sod_l1(&sod::<1>(200, HydroParams::default()).unwrap());
+    let first = sod_l1(&sod::<1>(200, HydroParams { second_order: false, ..Default::default() }).unwrap());
     assert!(first > 1.3 * second, "first {first} second {second}");
-}
-
-/// Mean density for 0.1 < r < 0.18 (the plateau outside the wall-heating
-/// core) and the L1 error for r < 0.35 (inside the domain of dependence of
-/// the exact solution; the zero-gradient outer boundary is not Noh's inflow).
-pub fn noh_measures(h: &Hydro<2>) -> (f64, f64) {
-    let g = h.grid();
-    let a = g.spacing()[0] * g.spacing()[1];
-    let (mut sum, mut cnt, mut l1, mut area) = (0.0, 0, 0.0, 0.0);
-    for c in 0..g.num_cells() {
-        let i = g.cell_multi(c);
-        let x = g.cell_centre([i[0] as isize, i[1] as isize]);
-        let r = (x[0] * x[0] + x[1] * x[1]).sqrt();
-        if r > 0.1 && r < 0.18 {
-            sum += h.density(c);
-            cnt += 1;
-        }
-        if r < 0.35 {
-            let exact = if r < 0.2 { 16.0 } else { 1.0 + 0.6 / r };
-            l1 += (h.density(c) - exact).abs() * a;
-            area += a;
-        }
-    }
-    (sum / cnt as f64, l1 / area)
 }
 
 #[test]
 fn noh_cylindrical_approaches_the_plateau_and_its_error_converges() {
-    let (p50, e50) = noh_measures(&noh(50, Geometry::Planar));
-    let (p100, e100) = noh_measures(&noh(100, Geometry::Planar));
+    let (p50, e50, _) = noh_measures(&noh(50, Geometry::Planar).unwrap());
+    let (p100, e100, _) = noh_measures(&noh(100, Geometry::Planar).unwrap());
     // Measured: plateau 13.6 / 14.5, L1 3.3 / 1.7 (first order); the wall-heating
     // deficit shrinks with the mesh (the study runs to 400^2).
     assert!(p100 > p50 && p100 > 14.0 && p100 < 16.5, "plateau {p50} {p100}");

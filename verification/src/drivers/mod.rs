@@ -6,6 +6,7 @@
 mod adams_order;
 mod dg_scalar;
 mod euler_smooth;
+pub mod hydro;
 mod navier_stokes;
 mod nozzle;
 mod ns_exact;

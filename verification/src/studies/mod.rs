@@ -7,6 +7,7 @@ mod drag_laws;
 mod euler_mms;
 mod euler_vortex;
 mod free_stream;
+mod hydro;
 mod materials;
 mod nozzle;
 mod ns_exact;
@@ -25,6 +26,7 @@ pub use drag_laws::DragLaws;
 pub use euler_mms::EulerMms;
 pub use euler_vortex::EulerVortex;
 pub use free_stream::FreeStream;
+pub use hydro::Hydro;
 pub use materials::Materials;
 pub use nozzle::Nozzle;
 pub use ns_exact::NsExact;
@@ -49,6 +51,7 @@ pub fn all() -> Vec<Box<dyn Study>> {
         Box::new(DragLaws),
         Box::new(ParticlesAnalytic),
         Box::new(Materials),
+        Box::new(Hydro),
         Box::new(OdeWorkPrecision),
         Box::new(ShockTubes),
         Box::new(ShockCapturing),

@@ -1,0 +1,272 @@
+//! The `hydro` study: the Eulerian multi-material hydrocode on problems with
+//! exact answers (Sod, Noh, Sedov, water–air, interface advection, flyer plates).
+
+use crate::drivers::hydro::{
+    FLYER_TIME, SEDOV_CYLINDER, SEDOV_SPHERE, ball, ball_measures, energy_error, flyer, flyer_measures, mass_error,
+    noh, noh_measures, sedov, shock_radius, sod, sod_l1, water_air, water_air_measures,
+};
+use crate::study::{Study, StudyOutput, Tier};
+use kinspray::hydro::{Geometry, HydroParams, MixedCellClosure};
+use kinspray::materials::cards::{ofhc_copper, steel_4340};
+use kinspray::materials::hugoniot::flyer_plate;
+use kinspray::verify::ConvergenceResult;
+use serde_json::{Value, json};
+use std::fmt::Write;
+
+/// The `hydro` study.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Hydro;
+
+impl Study for Hydro {
+    fn name(&self) -> &'static str {
+        "hydro"
+    }
+    fn description(&self) -> &'static str {
+        "Eulerian Lagrange-plus-remap hydrocode: Sod, Noh and Sedov (planar and r-z), water-air, interface advection, flyer plates"
+    }
+    fn intro(&self) -> &'static str {
+        HYDRO_INTRO
+    }
+    fn run(&self, tier: Tier) -> Result<StudyOutput, String> {
+        hydro_study(tier.is_quick()).map_err(|e| e.to_string())
+    }
+}
+
+const HYDRO_INTRO: &str = "The hydrocode (`kinspray::hydro`, `docs/theory/hydro.md`) on problems with known answers, \
+default parameters throughout (CFL 0.5, quadratic viscosity 1.2, linear 0.06, second-order remap with the kinetic-energy fix). \
+Errors are L1 norms per unit length, area or volume of the problem's region; \
+conservation errors are relative, with what left through open boundaries counted.";
+
+struct Table {
+    md: String,
+    rows: Vec<Value>,
+}
+
+impl Table {
+    fn row(&mut self, v: Value, cells: &[String]) {
+        let _ = writeln!(self.md, "| {} |", cells.join(" | "));
+        self.rows.push(v);
+    }
+}
+
+fn series(
+    case: &str,
+    dim: usize,
+    h: Vec<f64>,
+    cells: Vec<usize>,
+    e: Vec<f64>,
+    min: f64,
+    note: &str,
+) -> ConvergenceResult {
+    ConvergenceResult::new("hydro", case, dim, 0, "cartesian", "L1", h, cells, e, 1.0, min)
+        .with_expectation(1.0, min, note)
+}
+
+fn hydro_study(quick: bool) -> Result<StudyOutput, kinspray::Error> {
+    let pick = |q: &[usize], f: &[usize]| if quick { q.to_vec() } else { f.to_vec() };
+    let mut results = Vec::new();
+    let mut t = Table { md: String::new(), rows: Vec::new() };
+
+    // Sod.
+    let ns = pick(&[50, 100, 200], &[50, 100, 200, 400, 800]);
+    t.md.push_str(
+        "\n## Sod (1-D)\n\n| cells | L1 ρ | mass error | energy error | steps |\n|---:|---:|---:|---:|---:|\n",
+    );
+    let mut e = Vec::new();
+    for &n in &ns {
+        let h = sod::<1>(n, HydroParams::default())?;
+        let (l1, dm, de) = (sod_l1(&h), mass_error(&h, 0), energy_error(&h));
+        e.push(l1);
+        t.row(
+            json!({"case": "sod", "cells": n, "l1_density": l1, "mass_error": dm, "energy_error": de}),
+            &[
+                n.to_string(),
+                format!("{l1:.4e}"),
+                format!("{dm:.1e}"),
+                format!("{de:.1e}"),
+                h.stats().steps.to_string(),
+            ],
+        );
+    }
+    let r = series(
+        "sod",
+        1,
+        ns.iter().map(|n| 1.0 / *n as f64).collect(),
+        ns.clone(),
+        e,
+        0.8,
+        "shock and contact: first order",
+    );
+    t.rows.push(json!({"case": "sod", "cells": ns, "observed_order": r.observed_order}));
+    results.push(r);
+
+    // Noh, cylindrical (planar grid) and spherical (r-z).
+    let ns = pick(&[50, 100], &[50, 100, 200, 400]);
+    for (case, geometry, exact) in
+        [("noh-cylindrical", Geometry::Planar, 16.0), ("noh-spherical", Geometry::Axisymmetric, 64.0)]
+    {
+        let _ = writeln!(
+            t.md,
+            "\n## {case} (plateau {exact}, shock at r = 0.2 at t = 0.6)\n\n| cells | plateau ρ (0.1 < r < 0.18) | L1 ρ (r < 0.35) | axis/row ρ at r = 0.15 | mass error | steps |\n|---:|---:|---:|---:|---:|---:|"
+        );
+        let mut e = Vec::new();
+        for &n in &ns {
+            let h = noh(n, geometry)?;
+            let (plateau, l1, sym) = noh_measures(&h);
+            e.push(l1);
+            let dm = mass_error(&h, 0);
+            t.row(
+                json!({"case": case, "cells": n, "plateau_density": plateau, "reference_density": exact, "l1_density": l1, "symmetry": sym, "mass_error": dm}),
+                &[n.to_string(), format!("{plateau:.3}"), format!("{l1:.4e}"), format!("{sym:.4}"), format!("{dm:.1e}"), h.stats().steps.to_string()],
+            );
+        }
+        let r = series(
+            case,
+            2,
+            ns.iter().map(|n| 1.0 / *n as f64).collect(),
+            ns.clone(),
+            e,
+            0.5,
+            "wall heating converges slowly",
+        );
+        t.rows.push(json!({"case": case, "cells": ns, "observed_order": r.observed_order}));
+        results.push(r);
+    }
+
+    // Sedov, cylindrical and spherical.
+    for (case, geometry, (_, reference), ns) in [
+        ("sedov-cylindrical", Geometry::Planar, SEDOV_CYLINDER, pick(&[30, 60], &[30, 60, 120, 240])),
+        ("sedov-spherical", Geometry::Axisymmetric, SEDOV_SPHERE, pick(&[30], &[30, 60, 120])),
+    ] {
+        let _ = writeln!(
+            t.md,
+            "\n## {case} (shock at r = {reference} at t = 1, peak 6)\n\n| cells | shock radius | error | peak ρ | energy error | steps |\n|---:|---:|---:|---:|---:|---:|"
+        );
+        for &n in &ns {
+            let h = sedov(n, geometry)?;
+            let (r, peak) = shock_radius(&h);
+            let de = energy_error(&h);
+            t.row(
+                json!({"case": case, "cells": n, "shock_radius": r, "reference_radius": reference, "peak_density": peak, "energy_error": de}),
+                &[n.to_string(), format!("{r:.4}"), format!("{:+.2} %", 100.0 * (r / reference - 1.0)), format!("{peak:.3}"), format!("{de:.1e}"), h.stats().steps.to_string()],
+            );
+        }
+    }
+
+    // Water-air.
+    let ns = pick(&[200, 400], &[100, 200, 400, 800]);
+    let time = 200e-6;
+    for (name, closure) in [
+        ("volume-weighted", MixedCellClosure::VolumeWeighted),
+        ("pressure-equilibrium", MixedCellClosure::pressure_equilibrium()),
+    ] {
+        let _ = writeln!(
+            t.md,
+            "\n## water-air, {name} closure (t = 200 µs)\n\n| cells | interface error (cells) | max \\|p/p* − 1\\| near the interface | L1 ρ | water mass error | air mass error |\n|---:|---:|---:|---:|---:|---:|"
+        );
+        let mut e = Vec::new();
+        for &n in &ns {
+            let h = water_air(n, closure, time)?;
+            let (di, dev, l1) = water_air_measures(&h, time);
+            e.push(l1);
+            let (mw, ma) = (mass_error(&h, 0), mass_error(&h, 1));
+            t.row(
+                json!({"case": "water-air", "closure": name, "cells": n, "interface_position_error": di, "pressure_deviation": dev, "l1_density": l1, "mass_error": mw.abs().max(ma.abs())}),
+                &[n.to_string(), format!("{di:+.3}"), format!("{dev:.2e}"), format!("{l1:.4e}"), format!("{mw:.1e}"), format!("{ma:.1e}")],
+            );
+        }
+        let r = series(
+            &format!("water-air ({name})"),
+            1,
+            ns.iter().map(|n| 1.0 / *n as f64).collect(),
+            ns.clone(),
+            e,
+            0.7,
+            "shock, contact and fan",
+        )
+        .with_tag("closure", name);
+        t.rows.push(json!({"case": "water-air", "closure": name, "cells": ns, "observed_order": r.observed_order}));
+        results.push(r);
+    }
+
+    // Interface advection.
+    let _ = writeln!(
+        t.md,
+        "\n## advection (radius 0.15, (0.3, …) → (0.7, …) at velocity (1, …, 1))\n\n| case | cells per side | L1 symmetric difference | volume > 2 cells outside | ball mass error |\n|---|---:|---:|---:|---:|"
+    );
+    let ns = pick(&[64, 128, 256], &[32, 64, 128, 256]);
+    let mut e = Vec::new();
+    for &n in &ns {
+        let h = ball::<2>(n, 16)?;
+        let (l1, stray) = ball_measures(&h, 16);
+        e.push(l1);
+        let dm = mass_error(&h, 0);
+        t.row(
+            json!({"case": "advection-disc", "cells": n, "l1_fraction": l1, "stray_volume": stray, "mass_error": dm}),
+            &["disc".into(), n.to_string(), format!("{l1:.3e}"), format!("{stray:.1e}"), format!("{dm:.1e}")],
+        );
+    }
+    let k = ns.len().saturating_sub(2);
+    let r = series(
+        "advection-disc",
+        2,
+        ns.iter().map(|n| 1.0 / *n as f64).collect(),
+        ns.clone(),
+        e,
+        0.8,
+        "Youngs normals with split sweeps: pre-asymptotic to 128^2, fit on the finest pair",
+    )
+    .with_fit_from(k);
+    t.rows.push(json!({"case": "advection-disc", "cells": ns, "observed_order": r.observed_order}));
+    results.push(r);
+    let ns = pick(&[16], &[16, 32, 48]);
+    let mut e = Vec::new();
+    for &n in &ns {
+        let h = ball::<3>(n, 12)?;
+        let (l1, stray) = ball_measures(&h, 12);
+        e.push(l1);
+        let dm = mass_error(&h, 0);
+        t.row(
+            json!({"case": "advection-sphere", "cells": n, "l1_fraction": l1, "stray_volume": stray, "mass_error": dm}),
+            &["sphere".into(), n.to_string(), format!("{l1:.3e}"), format!("{stray:.1e}"), format!("{dm:.1e}")],
+        );
+    }
+    if ns.len() >= 3 {
+        let r = series(
+            "advection-sphere",
+            3,
+            ns.iter().map(|n| 1.0 / *n as f64).collect(),
+            ns.clone(),
+            e,
+            0.8,
+            "Youngs normals, split sweeps",
+        );
+        t.rows.push(json!({"case": "advection-sphere", "cells": ns, "observed_order": r.observed_order}));
+        results.push(r);
+    }
+
+    // Flyer plates.
+    let _ = writeln!(
+        t.md,
+        "\n## flyer plates at 400 m/s (Mie–Grüneisen; impedance matching, `materials::hugoniot`)\n\n| case | cells / 6 mm | plateau (GPa) | reference (GPa) | error | shock speed (m/s) | reference (m/s) | error |\n|---|---:|---:|---:|---:|---:|---:|---:|"
+    );
+    let ns = pick(&[300], &[150, 300, 600]);
+    for (case, a, b) in [
+        ("flyer-cu-cu", ofhc_copper(), ofhc_copper()),
+        ("flyer-4340-4340", steel_4340(), steel_4340()),
+        ("flyer-cu-4340", ofhc_copper(), steel_4340()),
+    ] {
+        let exact = flyer_plate(&a.hugoniot(), &b.hugoniot(), 400.0)?;
+        for &n in &ns {
+            let h = flyer(&a, &b, 400.0, n)?;
+            let xs = 2e-3 + exact.shock_velocity * FLYER_TIME;
+            let (p, shock) = flyer_measures(&h, xs);
+            let us = (shock - 2e-3) / FLYER_TIME;
+            t.row(
+                json!({"case": case, "cells": n, "plateau_pressure": p, "reference_pressure": exact.pressure, "shock_speed": us, "reference_shock_speed": exact.shock_velocity, "mass_error": mass_error(&h, 0).abs().max(mass_error(&h, 1).abs())}),
+                &[case.into(), n.to_string(), format!("{:.4}", p / 1e9), format!("{:.4}", exact.pressure / 1e9), format!("{:+.3} %", 100.0 * (p / exact.pressure - 1.0)), format!("{us:.1}"), format!("{:.1}", exact.shock_velocity), format!("{:+.2} %", 100.0 * (us / exact.shock_velocity - 1.0))],
+            );
+        }
+    }
+    Ok(StudyOutput { results, extra_markdown: t.md, json_rows: t.rows, plots: Vec::new() })
+}
