@@ -51,6 +51,7 @@ mod remap;
 mod solver;
 mod state;
 mod stats;
+mod tracers;
 
 pub use boundary::{BoxBoundaries, BoxBoundary};
 pub use grid::{Geometry, HydroGrid};
@@ -58,6 +59,7 @@ pub use params::{HydroParams, MixedCellClosure};
 pub use solver::Hydro;
 pub use state::{CellFill, MaterialCells, Phase};
 pub use stats::{HydroStats, StepLimit, Totals};
+pub use tracers::{Tracer, TracerSample};
 
 use thiserror::Error;
 

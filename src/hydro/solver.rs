@@ -89,6 +89,7 @@ pub struct Hydro<const D: usize> {
     pub(super) work: Work<D>,
     pub(super) stats: HydroStats,
     pub(super) initial: Option<Totals>,
+    pub(super) tracers: Vec<super::Tracer<D>>,
 }
 
 impl<const D: usize> Hydro<D> {
@@ -172,6 +173,7 @@ impl<const D: usize> Hydro<D> {
             work,
             stats: HydroStats { mass_outflow: vec![0.0; nm], ..Default::default() },
             initial: None,
+            tracers: Vec::new(),
         })
     }
 
@@ -334,6 +336,7 @@ impl<const D: usize> Hydro<D> {
         };
         self.dt_prev = Some(dt);
         self.evaluate()?;
+        self.advance_tracers(dt);
         self.stats.record(dt, limit, self.grid.num_cells());
         self.stats.wall_seconds += start.elapsed().as_secs_f64();
         Ok(dt)

@@ -57,3 +57,39 @@ fn vtk_output_holds_every_field_and_reads_back() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn tracers_follow_the_flow_and_record_pressure_histories() {
+    use kinspray::hydro::{BoxBoundaries, BoxBoundary, CellFill, Geometry, Hydro, HydroGrid, HydroParams};
+    // Uniform flow: a tracer moves exactly u t and records the uniform pressure.
+    let mut h = ball::<2>(16, 2).unwrap();
+    let t0 = h.time();
+    let steps0 = h.stats().steps;
+    let k = h.add_tracer([0.5, 0.2]).unwrap();
+    h.run_to(t0 + 0.3).unwrap();
+    let tr = &h.tracers()[k];
+    assert!(
+        tr.inside && (tr.position[0] - 0.8).abs() < 1e-9 && (tr.position[1] - 0.5).abs() < 1e-9,
+        "{:?}",
+        tr.position
+    );
+    assert_eq!(tr.history.len() as u64, 1 + h.stats().steps - steps0);
+    assert!(tr.history.iter().all(|s| (s.pressure - 1.0).abs() < 1e-9 && (s.velocity[0] - 1.0).abs() < 1e-9));
+    assert!(h.add_tracer([2.0, 0.5]).is_err());
+    // Sod: a tracer on the initial contact moves with the contact (u* = 0.92745,
+    // Toro table 4.3) and ends at p* = 0.30313.
+    let grid = HydroGrid::<1>::new([0.0], [1.0], [400], Geometry::Planar).unwrap();
+    let mut sod = Hydro::new(
+        grid,
+        vec![super::common::gas(1.4)],
+        BoxBoundaries::all(BoxBoundary::Reflecting),
+        HydroParams::default(),
+    )
+    .unwrap();
+    sod.fill(|x, c| c[0] = if x[0] < 0.5 { CellFill::full(1.0, 2.5) } else { CellFill::full(0.125, 2.0) }).unwrap();
+    sod.add_tracer([0.5]).unwrap();
+    sod.run_to(0.2).unwrap();
+    let last = sod.tracers()[0].history.last().copied().unwrap();
+    assert!((last.position[0] - (0.5 + 0.92745 * 0.2)).abs() < 2.0 / 400.0, "{:?}", last.position);
+    assert!((last.pressure / 0.30313 - 1.0).abs() < 0.02, "{}", last.pressure);
+}
