@@ -78,3 +78,11 @@ fn an_off_centre_blast_in_a_closed_box_conserves_mass_momentum_and_energy() {
         t0.momentum
     );
 }
+
+#[test]
+fn sod_oblique_to_the_grid_converges() {
+    use super::common::{sod_oblique, sod_oblique_l1};
+    let e: Vec<f64> = [50, 100].iter().map(|&n| sod_oblique_l1(&sod_oblique(n).unwrap())).collect();
+    // Measured: see docs/verification/hydro.md; first order expected.
+    assert!(e[1] < 0.65 * e[0], "{e:?}");
+}

@@ -319,3 +319,39 @@ pub fn energy_error<const D: usize>(h: &Hydro<D>) -> f64 {
     let (t0, t) = (h.initial_totals(), h.totals());
     (t.energy() - t0.energy() + h.stats().energy_fix_withheld) / t0.energy()
 }
+
+/// Sod oblique to the grid: the interface x + y = 1 of the unit square,
+/// transmitting faces, to t = 0.1; `n`² cells.
+pub fn sod_oblique(n: usize) -> Result<Hydro<2>, Error> {
+    let grid = HydroGrid::<2>::new([0.0; 2], [1.0; 2], [n; 2], Geometry::Planar)?;
+    let mut h =
+        Hydro::new(grid, vec![ideal_gas(1.4)], BoxBoundaries::all(BoxBoundary::Transmitting), HydroParams::default())?;
+    h.fill_sampled(8, |x| if x[0] + x[1] < 1.0 { (0, 1.0, 2.5) } else { (0, 0.125, 2.0) })?;
+    h.run_to(SOD_OBLIQUE_TIME)?;
+    Ok(h)
+}
+
+/// The end time of [`sod_oblique`] (s): waves from the corners, where the
+/// zero-gradient faces are not the planar solution, stay 0.2 from [0.2, 0.8]².
+pub const SOD_OBLIQUE_TIME: f64 = 0.1;
+
+/// L1 density error per unit area over [0.2, 0.8]² of [`sod_oblique`]
+/// against the exact solution along $s = (x + y - 1)/\sqrt 2$.
+pub fn sod_oblique_l1(h: &Hydro<2>) -> f64 {
+    let exact = ExactRiemannSolver::new(1.4)
+        .solve(RiemannState::new(1.0, 0.0, 1.0), RiemannState::new(0.125, 0.0, 0.1))
+        .expect("Sod is solvable");
+    let g = h.grid();
+    let a = g.spacing()[0] * g.spacing()[1];
+    let (mut l1, mut area) = (0.0, 0.0);
+    for c in 0..g.num_cells() {
+        let i = g.cell_multi(c);
+        let x = g.cell_centre([i[0] as isize, i[1] as isize]);
+        if x.iter().all(|v| (0.2..=0.8).contains(v)) {
+            let s = (x[0] + x[1] - 1.0) / std::f64::consts::SQRT_2;
+            l1 += (h.density(c) - exact.sample(s / SOD_OBLIQUE_TIME).density).abs() * a;
+            area += a;
+        }
+    }
+    l1 / area
+}

@@ -3,7 +3,7 @@
 
 use crate::drivers::hydro::{
     FLYER_TIME, SEDOV_CYLINDER, SEDOV_SPHERE, ball, ball_measures, energy_error, flyer, flyer_measures, mass_error,
-    noh, noh_measures, sedov, shock_radius, sod, sod_l1, water_air, water_air_measures,
+    noh, noh_measures, sedov, shock_radius, sod, sod_l1, sod_oblique, sod_oblique_l1, water_air, water_air_measures,
 };
 use crate::study::{Study, StudyOutput, Tier};
 use kinspray::hydro::{Geometry, HydroParams, MixedCellClosure};
@@ -98,6 +98,31 @@ fn hydro_study(quick: bool) -> Result<StudyOutput, kinspray::Error> {
         "shock and contact: first order",
     );
     t.rows.push(json!({"case": "sod", "cells": ns, "observed_order": r.observed_order}));
+    results.push(r);
+
+    // Sod oblique to the 2-D grid.
+    let ns = pick(&[100, 200], &[50, 100, 200, 400]);
+    t.md.push_str("\n## Sod oblique to the grid (interface x + y = 1, t = 0.1, L1 over [0.2, 0.8]²)\n\n| cells | L1 ρ | mass error |\n|---:|---:|---:|\n");
+    let mut e = Vec::new();
+    for &n in &ns {
+        let h = sod_oblique(n)?;
+        let (l1, dm) = (sod_oblique_l1(&h), mass_error(&h, 0));
+        e.push(l1);
+        t.row(
+            json!({"case": "sod", "orientation": "oblique", "cells": n, "l1_density": l1, "mass_error": dm}),
+            &[n.to_string(), format!("{l1:.4e}"), format!("{dm:.1e}")],
+        );
+    }
+    let r = series(
+        "sod-oblique",
+        2,
+        ns.iter().map(|n| 1.0 / *n as f64).collect(),
+        ns.clone(),
+        e,
+        0.8,
+        "shock and contact: first order",
+    );
+    t.rows.push(json!({"case": "sod", "orientation": "oblique", "cells": ns, "observed_order": r.observed_order}));
     results.push(r);
 
     // Noh, cylindrical (planar grid) and spherical (r-z).
@@ -239,7 +264,7 @@ fn hydro_study(quick: bool) -> Result<StudyOutput, kinspray::Error> {
             ns.clone(),
             e,
             0.8,
-            "Youngs normals, split sweeps",
+            "Youngs normals, split sweeps; pre-asymptotic like the disc below 128 cells per side (the disc reaches 0.96 from 128 to 256); 96^3 is beyond this study's budget",
         );
         t.rows.push(json!({"case": "advection-sphere", "cells": ns, "observed_order": r.observed_order}));
         results.push(r);
