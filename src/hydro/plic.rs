@@ -1,7 +1,7 @@
 //! Piecewise-linear interface calculation (PLIC): Youngs' normals, the plane
 //! constant from a volume fraction, and the material volume in a flux slab.
 //!
-//! In a cell mapped to the unit box $[0,1]^D$, a material of volume fraction
+//! In a cell mapped to the unit box $[0, 1]^D$, a material of volume fraction
 //! $f$ occupies $\{\xi : n\cdot\xi \le \alpha\}$ with $n = -\nabla f$ (the
 //! normal points out of the material).
 //!
@@ -10,7 +10,7 @@
 //!   $3^D$ stencil, weighted 1–2(–4) across the other directions (the weights
 //!   are the product of 2 for a centred and 1 for an offset neighbour), in
 //!   cell-normalised coordinates (so the grid spacing cancels).
-//! * **Volume under a plane** in a box $[0,a_1]\times\dots\times[0,a_D]$ for
+//! * **Volume under a plane** in a box $[0, a_1]\times\dots\times[0, a_D]$ for
 //!   $m_i = |n_i| > 0$ (after reflecting the directions with $n_i < 0$), by
 //!   inclusion–exclusion over the box's vertices $v$:
 //!   $$V(\alpha) = \frac{1}{D!\,\prod_i m_i}\sum_{v\in\{0,1\}^D} (-1)^{|v|}\,\max\big(0,\ \alpha - \textstyle\sum_i v_i m_i a_i\big)^D,$$
