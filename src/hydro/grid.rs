@@ -233,7 +233,7 @@ impl<const D: usize> HydroGrid<D> {
     /// contains it; see the module docs. Ghost cells (one outside) use their
     /// geometry's formula. Only `i[0]` matters (the radius in r–z).
     #[inline]
-    pub fn face_node_weight(&self, i: [isize; D], d: usize, bits: usize) -> f64 {
+    pub(crate) fn face_node_weight(&self, i: [isize; D], d: usize, bits: usize) -> f64 {
         self.weights[d][(((i[0] + 1) as usize) << D) + bits]
     }
 

@@ -5,12 +5,6 @@
 use super::solver::face_count;
 use super::{BoxBoundaries, BoxBoundary, Hydro, HydroError, HydroGrid, StepLimit, pad};
 
-/// Multi-index of face `f` normal to `d` (face `j_d` in `0..=n_d`, cells elsewhere).
-#[inline]
-pub(super) fn face_multi<const D: usize>(grid: &HydroGrid<D>, d: usize, f: usize) -> [usize; D] {
-    grid.face_multi(d, f)
-}
-
 /// Linear index of the face with multi-index `j` normal to `d`.
 pub(super) fn face_index<const D: usize>(grid: &HydroGrid<D>, d: usize, j: [usize; D]) -> usize {
     let cells = grid.cells();
@@ -66,7 +60,7 @@ impl<const D: usize> Hydro<D> {
         for d in 0..D {
             let flux = &mut self.work.face_flux[d];
             for f in 0..face_count(grid, d) {
-                let j = face_multi(grid, d, f);
+                let j = grid.face_multi(d, f);
                 let cell: [isize; D] = j.map(|x| x as isize);
                 let mut sum = 0.0;
                 for t in 0..(1usize << D) {

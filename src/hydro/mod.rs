@@ -9,7 +9,7 @@
 //! damage). The volume fraction is $f_k = V_k/V$.
 //!
 //! **Lagrangian step** (compatible, Caramana, Burton, Shashkov & Whalen, JCP
-//! 146 (1998) 227). With corner vectors $\partial V_z/\partial x_p$ ([`grid`]),
+//! 146 (1998) 227). With corner vectors $\partial V_z/\partial x_p$ ([`HydroGrid`]),
 //! node masses $m_p = \sum_z M_z/2^D$, cell pressure $p_z$ and artificial
 //! viscosity $q_z$:
 //! $$m_p\,(u_p^{n+1} - u_p^n) = \Delta t \sum_z (p_z + q_z)\,\frac{\partial V_z}{\partial x_p},\qquad
@@ -28,7 +28,7 @@
 //! Lagrangian motion, second-order with the van Leer-type limiter of
 //! CloverLeaf's `advec_cell` (Mallinson et al., CUG 2013); in mixed donor
 //! cells the material volumes in the flux slab come from Youngs' PLIC
-//! ([`plic`]), materials reconstructed "onion-skin" in their order in the
+//! (`hydro/plic.rs`), materials reconstructed "onion-skin" in their order in the
 //! material list. Node momentum is remapped on the dual grid with the same
 //! limiter, and the kinetic energy the remap loses goes into internal
 //! energy (DeBar, UCID-17366 (1974)), so total energy stays conserved.
@@ -46,7 +46,7 @@ pub mod grid;
 mod lagrange;
 mod output;
 mod params;
-pub mod plic;
+mod plic;
 mod remap;
 mod solver;
 mod state;

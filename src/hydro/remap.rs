@@ -2,7 +2,7 @@
 //! material fluxes in mixed cells) and of the node momentum on the dual grid,
 //! with the kinetic-energy fix (see the module docs of [`super`]).
 
-use super::lagrange::{apply_node_conditions, face_index, face_multi};
+use super::lagrange::{apply_node_conditions, face_index};
 use super::plic::{Plane, youngs_normal};
 use super::solver::face_count;
 use super::{Hydro, HydroError, pad};
@@ -171,7 +171,7 @@ impl<const D: usize> Hydro<D> {
         let mut vol = std::mem::take(&mut self.work.scratch);
         for f in 0..nf {
             let flux = self.work.face_flux[d][f];
-            let j = face_multi(&self.grid, d, f);
+            let j = self.grid.face_multi(d, f);
             for k in 0..nm {
                 for q in 0..3 {
                     self.work.material_flux[k][q][f] = 0.0;
@@ -421,7 +421,6 @@ impl<const D: usize> Hydro<D> {
     /// zero is applied and the rest is counted in
     /// [`super::HydroStats::energy_fix_withheld`].
     fn spread_deficit(&mut self) {
-        let cells = self.grid.cells();
         let corners = 1usize << D;
         for c in 0..self.grid.num_cells() {
             let i = self.grid.cell_multi(c);
@@ -433,7 +432,6 @@ impl<const D: usize> Hydro<D> {
                     de += self.work.node_deficit[p] / (corners as f64 * m);
                 }
             }
-            let _ = cells;
             if de != 0.0 {
                 for (k, m) in self.materials.iter_mut().enumerate() {
                     if m.mass[c] > 0.0 && !self.phases[k].is_void() {

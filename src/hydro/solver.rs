@@ -344,6 +344,7 @@ impl<const D: usize> Hydro<D> {
 
     /// Steps until `t_end`.
     pub fn run_to(&mut self, t_end: f64) -> Result<(), HydroError> {
+        check_end_time(t_end)?;
         while self.time < t_end {
             self.step(t_end)?;
         }
@@ -352,6 +353,7 @@ impl<const D: usize> Hydro<D> {
 
     /// Steps until `t_end` with a progress bar on standard error.
     pub fn run_to_with_progress(&mut self, t_end: f64) -> Result<(), HydroError> {
+        check_end_time(t_end)?;
         let bar = indicatif::ProgressBar::new(1000);
         bar.set_style(
             indicatif::ProgressStyle::with_template(
@@ -483,6 +485,11 @@ impl<const D: usize> Hydro<D> {
         }
         Totals { mass, momentum, internal_energy, kinetic_energy }
     }
+}
+
+/// A finite end time, or an error naming it.
+fn check_end_time(t_end: f64) -> Result<(), HydroError> {
+    if t_end.is_finite() { Ok(()) } else { Err(HydroError::invalid("t_end", t_end, "finite")) }
 }
 
 /// Number of faces normal to `d`.

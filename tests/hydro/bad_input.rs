@@ -73,6 +73,8 @@ fn bad_fills_velocities_and_times_are_refused() {
     names(h.set_velocity(|_| [f64::NAN, 0.0]).unwrap_err(), "velocity");
     names(h.step(0.0).unwrap_err(), "t_end");
     names(h.step(f64::NAN).unwrap_err(), "t_end");
+    names(h.run_to(f64::NAN).unwrap_err(), "t_end");
+    names(h.run_to_with_progress(f64::INFINITY).unwrap_err(), "t_end");
     // A material state outside its EOS at the start: named with the material.
     let e = h.fill(|_, c| c[1] = CellFill::full(1.0, -1.0)).unwrap_err();
     assert!(matches!(e, HydroError::Material { material: 1, .. }), "{e}");
