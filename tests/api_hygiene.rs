@@ -99,4 +99,7 @@ fn mode_enums_print_their_names() {
     assert_eq!(WaveSpeedEstimate::GuermondPopov.to_string(), "Guermond-Popov");
     assert_eq!(DragModel::Loth.to_string(), kinspray::particles::drag::DragLaw::name(&kinspray::particles::drag::Loth));
     assert!(!HeatModel::RanzMarshall.to_string().is_empty());
+    use kinspray::hydro::impact::{CvOutcome, ImpactOutcome};
+    assert_eq!(ImpactOutcome::Deposits.to_string(), "deposits");
+    assert_eq!(CvOutcome::ReboundsAtEveryVelocity.to_string(), "rebounds-at-every-velocity");
 }

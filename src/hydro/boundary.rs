@@ -10,6 +10,16 @@
 //!   adjacent cell) push on the boundary nodes, so a uniform state leaves
 //!   without reflection at normal incidence and material flows out (or in,
 //!   with the adjacent cell's state).
+//! * [`BoxBoundary::Absorbing`]: a viscous (impedance) boundary after
+//!   Lysmer & Kuhlemeyer (J. Eng. Mech. Div. ASCE 95 (1969) 859): the
+//!   boundary nodes feel the interior cells and the traction
+//!   $t = -Z_n (u\cdot n)\,n - Z_t\,(u - (u\cdot n)\,n)$ with the
+//!   longitudinal and shear impedances $Z_n = \rho c_L$, $Z_t = \sqrt{\rho G}$
+//!   of the adjacent cells, applied implicitly (unconditionally stable). A
+//!   plane wave at normal incidence leaves without reflection, in a fluid or
+//!   a solid; oblique waves reflect a little. Material flows out (or in) as
+//!   through a transmitting face; the work the traction takes is
+//!   [`super::HydroStats::absorbed_energy`].
 //! * [`BoxBoundary::FixedVelocity`]: the boundary nodes move with the given
 //!   velocity (a piston, or inflow with the adjacent cell's state).
 
@@ -22,6 +32,8 @@ pub enum BoxBoundary<const D: usize> {
     Reflecting,
     /// Zero-gradient outflow (and inflow of the adjacent state).
     Transmitting,
+    /// Viscous non-reflecting boundary (impedance traction, outflow).
+    Absorbing,
     /// Boundary nodes move with this velocity (m/s).
     FixedVelocity(#[serde(with = "serde_arrays")] [f64; D]),
 }
@@ -68,8 +80,12 @@ impl<const D: usize> BoxBoundaries<D> {
         }
         Ok(())
     }
-    /// Whether the face (d, side) is transmitting.
+    /// Whether the face (d, side) is transmitting (zero-gradient ghosts).
     pub fn transmits(&self, d: usize, side: usize) -> bool {
         matches!(self.faces[d][side], BoxBoundary::Transmitting)
+    }
+    /// Whether the face (d, side) is absorbing.
+    pub fn absorbs(&self, d: usize, side: usize) -> bool {
+        matches!(self.faces[d][side], BoxBoundary::Absorbing)
     }
 }

@@ -13,6 +13,16 @@ pub(super) const PASSIVE: f64 = 1e-6;
 
 impl<const D: usize> Hydro<D> {
     /// A material model's error in cell `c`, material `k`, at the current time.
+    /// Whether material `k` is a trace in cell `c`: below [`PASSIVE`] of
+    /// the cell's volume. A trace has no strength, does not fracture or set
+    /// the time step, and where its EOS fails on its state (a trace left in
+    /// void by the remap can drift outside any EOS's domain) it has zero
+    /// pressure, counted in [`super::HydroStats::trace_failures`].
+    pub(super) fn is_trace(&self, k: usize, c: usize) -> bool {
+        let total: f64 = self.materials.iter().map(|m| m.volume[c]).sum();
+        self.materials[k].volume[c] < PASSIVE * total
+    }
+
     pub(super) fn material_error(&self, c: usize, k: usize, source: crate::materials::MaterialError) -> HydroError {
         self.material_error_at(self.time, c, k, source)
     }
@@ -54,8 +64,14 @@ impl<const D: usize> Hydro<D> {
                 }
                 let rho = m.mass[c] / m.volume[c];
                 let e = m.energy[c];
-                let (p, cs) =
-                    self.phases[k].pressure_and_sound_speed(rho, e).map_err(|s| self.material_error(c, k, s))?;
+                let (p, cs) = match self.phases[k].pressure_and_sound_speed(rho, e) {
+                    Ok(v) => v,
+                    Err(_) if self.is_trace(k, c) => {
+                        self.stats.trace_failures += 1;
+                        (0.0, 0.0)
+                    }
+                    Err(s) => return Err(self.material_error(c, k, s)),
+                };
                 self.work.material_pressure[k][c] = p;
                 p_cell += m.volume[c] / total * p;
                 // With strength, the longitudinal elastic wave: c_L^2 = c^2 + 4G/(3 rho).
@@ -170,7 +186,11 @@ impl<const D: usize> Hydro<D> {
     /// neighbour holding most of them (mass and energy move; the kinetic
     /// energy the node masses gain or lose is taken from the moved internal
     /// energy, so the total is conserved); the volume goes to the cell's
-    /// other materials in proportion.
+    /// other materials in proportion. In the target, the void gives up the
+    /// volume the moved mass needs at the target's density, as far as it
+    /// can (without it, repeated cleanups into a sliver compressed it without
+    /// bound: a copper sliver reached 120 times its density at an impact's
+    /// free surface).
     pub(super) fn cleanup(&mut self) {
         let f_min = self.params.min_fraction;
         if f_min <= 0.0 {
@@ -220,9 +240,21 @@ impl<const D: usize> Hydro<D> {
                             .sum::<f64>()
                     };
                     let dke = dm / corners as f64 * (ke(nb, &self.velocity) - ke(c, &self.velocity));
+                    // The target keeps its density where its void can give
+                    // the volume (otherwise the mass compresses the target).
+                    let needed = dm / self.materials[k].density(nb).max(f64::MIN_POSITIVE);
+                    let mut taken = 0.0;
+                    for j in 0..nm {
+                        if j != k && self.phases[j].is_void() {
+                            let give = (needed - taken).min(self.materials[j].volume[nb]).max(0.0);
+                            self.materials[j].volume[nb] -= give;
+                            taken += give;
+                        }
+                    }
                     let m = &mut self.materials[k];
                     let e_total = m.mass[nb] * m.energy[nb] + dm * e - dke;
                     m.mass[nb] += dm;
+                    m.volume[nb] += taken;
                     m.energy[nb] = e_total / m.mass[nb];
                 }
                 let m = &mut self.materials[k];

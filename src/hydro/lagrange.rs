@@ -46,7 +46,7 @@ pub(super) fn apply_node_conditions<const D: usize>(
             match boundaries.faces[d][side] {
                 BoxBoundary::Reflecting => u[d] = 0.0,
                 BoxBoundary::FixedVelocity(v) => *u = v,
-                BoxBoundary::Transmitting => {}
+                BoxBoundary::Transmitting | BoxBoundary::Absorbing => {}
             }
         }
     }
@@ -258,9 +258,14 @@ impl<const D: usize> Hydro<D> {
                     return Err(self.state_error(c, k, "volume not positive after the predictor half step"));
                 }
                 let e_half = m.energy[c] - (self.work.material_pressure[k][c] + q) * dvk / mk;
-                let p = self.phases[k]
-                    .pressure(mk / v_half, e_half)
-                    .map_err(|source| self.material_error_at(self.time + 0.5 * dt, c, k, source))?;
+                let p = match self.phases[k].pressure(mk / v_half, e_half) {
+                    Ok(p) => p,
+                    Err(_) if self.is_trace(k, c) => {
+                        self.stats.trace_failures += 1;
+                        0.0
+                    }
+                    Err(source) => return Err(self.material_error_at(self.time + 0.5 * dt, c, k, source)),
+                };
                 self.work.material_half_pressure[k][c] = p;
                 p_cell += f * p;
             }
@@ -314,11 +319,15 @@ impl<const D: usize> Hydro<D> {
                 mass += self.materials.iter().map(|m| m.mass[c]).sum::<f64>() / corners as f64;
             }
             self.work.node_mass[p] = mass;
+            let damping = self.absorbing_damping(n);
+            let old = self.velocity[p];
             let u = &mut self.work.half_velocity[p];
-            *u = self.velocity[p];
+            *u = old;
             if mass > 0.0 {
                 for d in 0..D {
-                    u[d] += dt * force[d] / mass;
+                    // Implicit in the dashpot: m (u' - u) = dt (F - a u').
+                    u[d] = (mass * old[d] + dt * force[d]) / (mass + dt * damping[d]);
+                    self.stats.absorbed_energy += dt * damping[d] * u[d] * 0.5 * (old[d] + u[d]);
                 }
             }
         }
@@ -330,6 +339,50 @@ impl<const D: usize> Hydro<D> {
             self.velocity[p] = new;
             self.work.half_velocity[p] = std::array::from_fn(|d| 0.5 * (old[d] + new[d]));
         }
+    }
+
+    /// Per component, the dashpot coefficient $\sum A Z$ (kg/s) of the
+    /// absorbing faces node `n` lies on ([`BoxBoundary::Absorbing`]): $Z_n$
+    /// on the face's normal component, $Z_t$ on the others, from the
+    /// adjacent interior cells weighted by their share of the face.
+    fn absorbing_damping(&self, n: [usize; D]) -> [f64; D] {
+        let mut a = [0.0; D];
+        let cells = self.grid.cells();
+        for d in 0..D {
+            for side in 0..2 {
+                let on = if side == 0 { n[d] == 0 } else { n[d] == cells[d] };
+                if !on || !self.boundaries.absorbs(d, side) {
+                    continue;
+                }
+                // The interior cells touching the node on this face.
+                'cells: for b in 0..(1usize << D) {
+                    let mut i = [0isize; D];
+                    let mut c = 0;
+                    for e in 0..D {
+                        i[e] = n[e] as isize - 1 + ((b >> e) & 1) as isize;
+                        if i[e] < 0 || i[e] >= cells[e] as isize {
+                            continue 'cells;
+                        }
+                        c += i[e] as usize * self.grid.cell_stride(e);
+                    }
+                    let corner = !b & ((1usize << D) - 1);
+                    let w = self.grid.face_node_weight(i, d, corner);
+                    let total: f64 = self.materials.iter().map(|m| m.volume[c]).sum();
+                    if !(total > 0.0) {
+                        continue;
+                    }
+                    let rho = self.materials.iter().map(|m| m.mass[c]).sum::<f64>() / total;
+                    let g: f64 = (0..self.phases.len())
+                        .map(|k| self.materials[k].volume[c] / total * self.phases[k].shear_modulus())
+                        .sum();
+                    let (zn, zt) = (rho * self.work.sound_speed[c], (rho * g).sqrt());
+                    for e in 0..D {
+                        a[e] += w * if e == d { zn } else { zt };
+                    }
+                }
+            }
+        }
+        a
     }
 
     /// The compatible energy update and the Lagrangian volumes; leaves the
@@ -361,7 +414,9 @@ impl<const D: usize> Hydro<D> {
                     continue;
                 }
                 let void = self.phases[k].is_void();
-                let extra = if void { 0.0 } else { -excess * vk / material_volume };
+                // (No excess, no extra: a trace of material below the rounding of
+                // the void volume leaves `material_volume` zero.)
+                let extra = if void || excess == 0.0 { 0.0 } else { -excess * vk / material_volume };
                 let dvk = if void { vk / void_volume * void_change } else { share * vk / total * dv + extra };
                 let mk = self.materials[k].mass[c];
                 if !void && mk > 0.0 {

@@ -51,6 +51,7 @@ mod boundary;
 mod closure;
 mod fracture;
 pub mod grid;
+pub mod impact;
 mod lagrange;
 mod output;
 mod params;

@@ -53,7 +53,12 @@ impl<const D: usize> Hydro<D> {
             }
         }
         v.extend(&self.stats.mass_outflow);
-        v.extend([self.stats.energy_fix_withheld, self.stats.cleanups as f64, self.stats.void_closure_energy]);
+        v.extend([
+            self.stats.energy_fix_withheld,
+            self.stats.cleanups as f64,
+            self.stats.void_closure_energy,
+            self.stats.absorbed_energy,
+        ]);
         Checkpoint {
             label: label.into(),
             time: self.time,
@@ -66,7 +71,7 @@ impl<const D: usize> Hydro<D> {
 
     fn checkpoint_len(&self) -> usize {
         let nm = self.phases.len();
-        3 + D * self.grid.num_nodes() + nm * PER_MATERIAL * self.grid.num_cells() + nm + 3
+        3 + D * self.grid.num_nodes() + nm * PER_MATERIAL * self.grid.num_cells() + nm + 4
     }
 
     /// Writes a checkpoint to `path` (atomically).
@@ -105,6 +110,7 @@ impl<const D: usize> Hydro<D> {
         self.stats.energy_fix_withheld = v[at + nm];
         self.stats.cleanups = v[at + nm + 1] as u64;
         self.stats.void_closure_energy = v[at + nm + 2];
+        self.stats.absorbed_energy = v[at + nm + 3];
         self.time = v[0];
         self.dt_prev = (v[1] > 0.0).then_some(v[1]);
         self.stats.steps = v[2] as u64;

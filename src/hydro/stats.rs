@@ -70,6 +70,15 @@ pub struct HydroStats {
     /// Void insertions (cells and materials pulled beyond their tensile limit).
     #[serde(default)]
     pub void_insertions: u64,
+    /// Energy (J) the tractions of absorbing faces took out
+    /// ([`super::BoxBoundary::Absorbing`]): the total energy changes by
+    /// minus this (besides what flows out).
+    #[serde(default)]
+    pub absorbed_energy: f64,
+    /// EOS evaluations that failed on a trace of material (below 1e-6 of a
+    /// cell) and were given zero pressure instead of stopping the run.
+    #[serde(default)]
+    pub trace_failures: u64,
 }
 
 impl HydroStats {

@@ -250,7 +250,7 @@ impl<const D: usize> Hydro<D> {
     /// Whether material `k` takes part in the strength update of cell `c`.
     fn strong_in(&self, k: usize, c: usize) -> bool {
         let m = &self.materials[k];
-        self.phases[k].has_strength() && m.volume[c] > 0.0 && m.mass[c] > 0.0
+        self.phases[k].has_strength() && m.volume[c] > 0.0 && m.mass[c] > 0.0 && !self.is_trace(k, c)
     }
 
     /// Predictor: each material's deviator half a step ahead under the

@@ -248,3 +248,48 @@ pub fn aluminium_nitride() -> CeramicCard {
     };
     ceramic("aluminium nitride", 3226.0, [201.0 * GPA, 260.0 * GPA, 0.0], jh, 740.0)
 }
+
+/// A material card of either family, as [`card`] returns it.
+#[derive(Clone, Debug)]
+pub enum Card {
+    /// A Johnson–Cook metal.
+    Metal(MetalCard),
+    /// A JH-2 ceramic.
+    Ceramic(CeramicCard),
+}
+
+impl From<Card> for super::Material {
+    fn from(c: Card) -> Self {
+        match c {
+            Card::Metal(m) => m.into(),
+            Card::Ceramic(m) => m.into(),
+        }
+    }
+}
+
+/// The names [`card`] knows: the five materials of the aerosol-deposition
+/// study and the JH-2 example ceramic.
+pub const CARD_NAMES: [&str; 6] =
+    ["copper", "steel-4340", "alumina", "silicon-carbide", "aluminium-nitride", "jh2-example-ceramic"];
+
+/// The card called `name` (one of [`CARD_NAMES`]: `copper` = [`ofhc_copper`],
+/// `steel-4340` = [`steel_4340`], `alumina` = [`alumina_ad995`],
+/// `silicon-carbide`, `aluminium-nitride`, `jh2-example-ceramic`); any other
+/// name is an error listing the known ones.
+pub fn card(name: &str) -> Result<Card, super::MaterialError> {
+    Ok(match name {
+        "copper" => Card::Metal(ofhc_copper()),
+        "steel-4340" => Card::Metal(steel_4340()),
+        "alumina" => Card::Ceramic(alumina_ad995()),
+        "silicon-carbide" => Card::Ceramic(silicon_carbide()),
+        "aluminium-nitride" => Card::Ceramic(aluminium_nitride()),
+        "jh2-example-ceramic" => Card::Ceramic(jh2_example_ceramic()),
+        other => {
+            return Err(super::MaterialError::InvalidParameter {
+                material: other.into(),
+                field: "card name",
+                reason: format!("unknown; known cards: {}", CARD_NAMES.join(", ")),
+            });
+        }
+    })
+}

@@ -7,6 +7,7 @@ mod blast;
 mod common;
 mod extremes;
 mod flyer;
+mod impact;
 mod mixed;
 mod output;
 mod scheme;

@@ -1,7 +1,9 @@
 //! The `impact` study (issue #16): strength in the hydrocode on problems with
-//! exact answers. So far the elastic–plastic piston; the Taylor anvil, spall
-//! and the particle impacts join it as they land.
+//! exact or measured answers (the elastic–plastic piston, Taylor anvils,
+//! spall), then the particle impacts and the critical velocity
+//! (`particle_impacts.rs`).
 
+use super::particle_impacts;
 use crate::drivers::impact::{
     COPPER_SPALL, PISTON_TIME, PistonMeasures, SPALL_TIME, TAYLOR_DIAMETER, TAYLOR_LENGTH, TAYLOR_TIME, piston,
     piston_exact, piston_measures, spall, spall_plane, taylor_run,
@@ -22,7 +24,7 @@ impl Study for Impact {
         "impact"
     }
     fn description(&self) -> &'static str {
-        "Strength in the hydrocode: the elastic-plastic piston against its exact two-wave solution, Taylor anvils against Johnson & Cook (1983)"
+        "Strength in the hydrocode: the elastic-plastic piston against its exact two-wave solution, Taylor anvils against Johnson & Cook (1983), spall, particle impacts and the critical velocity"
     }
     fn intro(&self) -> &'static str {
         IMPACT_INTRO
@@ -47,7 +49,7 @@ experiment's footprint). References: the experiments of Johnson & Cook (1983) as
 bbanerjee/HighRateExptData; the issue's target is Lf within 3 %. **Spall**: a 1 mm copper flyer at 400 m/s onto a \
 2 mm copper target, void around, tensile limit 1.9 GPa (pyKO test 9's `pfrac`), at 1 µs; the spall plane is the \
 void-weighted mean position of the void inside the plates, against the wave-analysis estimate of \
-`tests/hydro/strength.rs` (2.72 mm, approximate: it uses an estimated release speed).";
+`tests/hydro/strength.rs` (2.72 mm, approximate: it uses an estimated release speed). **Particle impacts** (`kinspray::hydro::impact`, `docs/theory/impact.md`): a 1 µm sphere of one card onto a block of another, r–z for normal impacts and the 3-D half space for oblique ones, absorbing outer faces, 25 ns; the measures and the outcome (deposits, rebounds, fractures, unsettled) are defined in the module docs. No experiment or code result is a reference here: the tables show what the resolution, the substrate size and the geometry do to the answers, and the critical velocity is whatever the models give — no parameter is tuned to a published CV.";
 
 fn impact_study(quick: bool) -> Result<StudyOutput, kinspray::Error> {
     let exact = piston_exact()?;
@@ -130,8 +132,13 @@ fn impact_study(quick: bool) -> Result<StudyOutput, kinspray::Error> {
     .with_expectation(1.0, 0.75, "captured fronts: first order");
     rows.push(json!({"kind": "piston", "quantity": "front_speed_order", "value": r.observed_order, "reference": 1.0, "cells": ns}));
     spall_table(&mut md, &mut rows, if quick { &[500] } else { &[250, 500, 1000] })?;
+    particle_impacts::single_impact(&mut md, &mut rows)?;
     if !quick {
         taylor_table(&mut md, &mut rows)?;
+        particle_impacts::convergence(&mut md, &mut rows, &[20, 40, 80])?;
+        particle_impacts::critical_velocities(&mut md, &mut rows, &[10, 20])?;
+        particle_impacts::symmetry_and_oblique(&mut md, &mut rows, 10)?;
+        particle_impacts::extremes(&mut md, &mut rows, 10)?;
     }
     Ok(StudyOutput { results: vec![r], extra_markdown: md, json_rows: rows, plots: Vec::new() })
 }

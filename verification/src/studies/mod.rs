@@ -14,6 +14,7 @@ mod nozzle;
 mod ns_exact;
 mod ns_mms;
 mod ode_work_precision;
+mod particle_impacts;
 mod particles_analytic;
 mod rk_order;
 mod shock_capturing;
