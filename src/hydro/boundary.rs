@@ -15,10 +15,14 @@
 //!   boundary nodes feel the interior cells and the traction
 //!   $t = -Z_n (u\cdot n)\,n - Z_t\,(u - (u\cdot n)\,n)$ with the
 //!   longitudinal and shear impedances $Z_n = \rho c_L$, $Z_t = \sqrt{\rho G}$
-//!   of the adjacent cells, applied implicitly (unconditionally stable). A
-//!   plane wave at normal incidence leaves without reflection, in a fluid or
-//!   a solid; oblique waves reflect a little. Material flows out (or in) as
-//!   through a transmitting face; the work the traction takes is
+//!   of the adjacent cells, applied implicitly (unconditionally stable). The
+//!   medium outside is taken at rest and stress-free (no ambient pressure:
+//!   a gas at pressure $p_0$ would drift out at about $p_0/Z$), which suits
+//!   solids and void. A plane wave at normal incidence leaves nearly without
+//!   reflection (an elastic wave in `tests/hydro/impact.rs`: within 3 % of
+//!   its amplitude); a plane shear wave comes back at about 40 % (a known
+//!   limit, `tests/hydro/impact.rs`), and oblique waves reflect more. Material flows out (or in)
+//!   as through a transmitting face; the work the traction takes is
 //!   [`super::HydroStats::absorbed_energy`].
 //! * [`BoxBoundary::FixedVelocity`]: the boundary nodes move with the given
 //!   velocity (a piston, or inflow with the adjacent cell's state).

@@ -12,17 +12,24 @@ const SOUND_SPEED_FRACTION: f64 = 1e-6;
 pub(super) const PASSIVE: f64 = 1e-6;
 
 impl<const D: usize> Hydro<D> {
-    /// A material model's error in cell `c`, material `k`, at the current time.
     /// Whether material `k` is a trace in cell `c`: below [`PASSIVE`] of
-    /// the cell's volume. A trace has no strength, does not fracture or set
-    /// the time step, and where its EOS fails on its state (a trace left in
-    /// void by the remap can drift outside any EOS's domain) it has zero
-    /// pressure, counted in [`super::HydroStats::trace_failures`].
+    /// the cell's volume and of its mass. A trace has no strength, does not
+    /// fracture or set the time step, and where its EOS fails on a finite
+    /// state (a trace left in void by the remap can drift outside any EOS's
+    /// domain) it has zero pressure, counted in
+    /// [`super::HydroStats::trace_failures`]. A non-finite state is an error
+    /// even in a trace.
     pub(super) fn is_trace(&self, k: usize, c: usize) -> bool {
+        let m = &self.materials[k];
         let total: f64 = self.materials.iter().map(|m| m.volume[c]).sum();
-        self.materials[k].volume[c] < PASSIVE * total
+        let mass: f64 = self.materials.iter().map(|m| m.mass[c]).sum();
+        m.volume[c] < PASSIVE * total
+            && m.mass[c] <= PASSIVE * mass
+            && (m.mass[c] / m.volume[c]).is_finite()
+            && m.energy[c].is_finite()
     }
 
+    /// A material model's error in cell `c`, material `k`, at the current time.
     pub(super) fn material_error(&self, c: usize, k: usize, source: crate::materials::MaterialError) -> HydroError {
         self.material_error_at(self.time, c, k, source)
     }

@@ -52,6 +52,24 @@ pub(super) fn apply_node_conditions<const D: usize>(
     }
 }
 
+/// Per component, whether no boundary condition of node `n` imposes it
+/// (a reflecting face its normal component, a fixed-velocity face all).
+fn free_components<const D: usize>(grid: &HydroGrid<D>, boundaries: &BoxBoundaries<D>, n: [usize; D]) -> [bool; D] {
+    let cells = grid.cells();
+    let mut free = [true; D];
+    for d in 0..D {
+        for side in 0..2 {
+            let on = if side == 0 { n[d] == 0 } else { n[d] == cells[d] };
+            match boundaries.faces[d][side] {
+                BoxBoundary::Reflecting if on => free[d] = false,
+                BoxBoundary::FixedVelocity(_) if on => free = [false; D],
+                _ => {}
+            }
+        }
+    }
+    free
+}
+
 impl<const D: usize> Hydro<D> {
     /// Face volume fluxes `factor · Σ w u_d` for every face from the node velocities `u`.
     pub(super) fn face_fluxes(&mut self, use_half: bool, factor: f64) {
@@ -320,6 +338,7 @@ impl<const D: usize> Hydro<D> {
             }
             self.work.node_mass[p] = mass;
             let damping = self.absorbing_damping(n);
+            let free = free_components(&self.grid, &self.boundaries, n);
             let old = self.velocity[p];
             let u = &mut self.work.half_velocity[p];
             *u = old;
@@ -327,7 +346,10 @@ impl<const D: usize> Hydro<D> {
                 for d in 0..D {
                     // Implicit in the dashpot: m (u' - u) = dt (F - a u').
                     u[d] = (mass * old[d] + dt * force[d]) / (mass + dt * damping[d]);
-                    self.stats.absorbed_energy += dt * damping[d] * u[d] * 0.5 * (old[d] + u[d]);
+                    // Components a wall or piston imposes afterwards do no dashpot work.
+                    if free[d] {
+                        self.stats.absorbed_energy += dt * damping[d] * u[d] * 0.5 * (old[d] + u[d]);
+                    }
                 }
             }
         }

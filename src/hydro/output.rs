@@ -58,6 +58,7 @@ impl<const D: usize> Hydro<D> {
             self.stats.cleanups as f64,
             self.stats.void_closure_energy,
             self.stats.absorbed_energy,
+            self.stats.trace_failures as f64,
         ]);
         Checkpoint {
             label: label.into(),
@@ -71,7 +72,7 @@ impl<const D: usize> Hydro<D> {
 
     fn checkpoint_len(&self) -> usize {
         let nm = self.phases.len();
-        3 + D * self.grid.num_nodes() + nm * PER_MATERIAL * self.grid.num_cells() + nm + 4
+        3 + D * self.grid.num_nodes() + nm * PER_MATERIAL * self.grid.num_cells() + nm + 5
     }
 
     /// Writes a checkpoint to `path` (atomically).
@@ -111,6 +112,7 @@ impl<const D: usize> Hydro<D> {
         self.stats.cleanups = v[at + nm + 1] as u64;
         self.stats.void_closure_energy = v[at + nm + 2];
         self.stats.absorbed_energy = v[at + nm + 3];
+        self.stats.trace_failures = v[at + nm + 4] as u64;
         self.time = v[0];
         self.dt_prev = (v[1] > 0.0).then_some(v[1]);
         self.stats.steps = v[2] as u64;

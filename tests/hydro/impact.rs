@@ -2,7 +2,8 @@
 //! relies on, and the critical-velocity search.
 
 use kinspray::hydro::impact::{
-    CriticalVelocitySearch, CvOutcome, ImpactGeometry, ImpactMaterial, ImpactOutcome, ImpactSetup, critical_velocity,
+    CriticalVelocitySearch, CvOutcome, ImpactGeometry, ImpactMaterial, ImpactOptions, ImpactOutcome, ImpactSetup,
+    critical_velocity,
 };
 use kinspray::hydro::{
     BoxBoundaries, BoxBoundary, CellFill, Geometry, Hydro, HydroError, HydroGrid, HydroParams, Phase,
@@ -57,6 +58,38 @@ fn an_absorbing_face_lets_an_elastic_wave_leave_without_reflection() {
     assert!(reflecting > 5.0, "a reflecting face should send the wave back ({reflecting} m/s)");
 }
 
+/// A shear wave (the tangential impedance $\sqrt{\rho G}$): a face moving
+/// at 10 m/s along y drives an elastic shear wave (c_s = 3.2 km/s) towards
+/// the far face. **Known limit:** the absorbing face does not take all of it.
+/// After 2.5 transits the solid near it moves at up to 14 m/s, against 20 m/s
+/// for a face free in shear (reflecting), so about 40 % of the wave comes
+/// back. The dashpot coefficient on the boundary node is the expected
+/// $h\sqrt{\rho G}$; a longitudinal wave (about 18 MPa of tension) reaches
+/// the far face before the shear wave, and its source is not pinned down. The test holds the absorbing
+/// face to at most half the reflecting face's error, so it fails if the
+/// tangential dashpot is lost.
+#[test]
+fn an_absorbing_face_takes_most_of_an_elastic_shear_wave() {
+    let run = |far: BoxBoundary<2>| -> f64 {
+        let n = 200;
+        let length = 1e-3;
+        let h = length / n as f64;
+        let grid = HydroGrid::<2>::new([0.0; 2], [length, 2.0 * h], [n, 2], Geometry::Planar).unwrap();
+        let boundaries = BoxBoundaries::all(BoxBoundary::Transmitting)
+            .with(0, 0, BoxBoundary::FixedVelocity([0.0, 10.0]))
+            .with(0, 1, far);
+        let mut h =
+            Hydro::new(grid, vec![Phase::material(piston_material())], boundaries, HydroParams::default()).unwrap();
+        h.fill(|_, cell| cell[0] = CellFill::full(2790.0, 0.0)).unwrap();
+        h.run_to(2.5 * length / 3200.0).unwrap();
+        h.velocity().iter().map(|u| (u[1] - 10.0).abs()).fold(0.0, f64::max)
+    };
+    let absorbing = run(BoxBoundary::Absorbing);
+    let reflecting = run(BoxBoundary::Reflecting);
+    assert!(reflecting > 8.0, "a face free in shear doubles the wave ({reflecting} m/s off)");
+    assert!(absorbing < 0.5 * reflecting, "absorbing {absorbing} m/s off, reflecting {reflecting} m/s off");
+}
+
 #[test]
 fn impact_setup_refuses_bad_input_naming_it() {
     let named = |s: &ImpactSetup, what: &str| {
@@ -72,6 +105,12 @@ fn impact_setup_refuses_bad_input_naming_it() {
     named(&ImpactSetup { substrate_depth: -1.0, ..base.clone() }, "substrate depth");
     named(&ImpactSetup { sample_interval: 1.0, ..base.clone() }, "sample interval");
     named(&ImpactSetup { stationary_fraction: 0.0, ..base.clone() }, "stationary fraction");
+    named(&ImpactSetup { end_time: f64::NAN, ..base.clone() }, "end time");
+    named(&ImpactSetup { stationary_time: f64::NAN, ..base.clone() }, "stationary time");
+    named(&ImpactSetup { substrate_half_width: f64::INFINITY, ..base.clone() }, "half-width");
+    named(&ImpactSetup { cells_per_diameter: 200, ..base.clone().oblique(10.0) }, "cells per diameter");
+    let options = ImpactOptions { snapshots: vec![(1.0, "never.vtu".into())], progress: false };
+    assert!(base.run_with(&options).unwrap_err().to_string().contains("snapshot time"));
     let mut gas = base.clone();
     gas.substrate.material = match kinspray_verification::drivers::hydro::ideal_gas(1.4) {
         Phase::Material(m) => *m,
@@ -80,10 +119,19 @@ fn impact_setup_refuses_bad_input_naming_it() {
     named(&gas, "strength");
     let mut limit = base.clone();
     limit.particle.tensile_limit = Some(-1.0);
-    named(&limit, "tensile limit");
+    named(&limit, "particle tensile limit");
+    let mut limit = base.clone();
+    limit.substrate.tensile_limit = Some(f64::NAN);
+    named(&limit, "substrate tensile limit");
     assert!(matches!(base.build::<3>(), Err(HydroError::SizeMismatch { .. })));
     let search = CriticalVelocitySearch { sweep: vec![300.0, 200.0], ..CriticalVelocitySearch::new(base.clone()) };
     assert!(critical_velocity(&search).unwrap_err().to_string().contains("increasing"));
+    let short = ImpactSetup { stationary_time: 30e-9, ..base.clone() };
+    assert!(
+        critical_velocity(&CriticalVelocitySearch::new(short)).unwrap_err().to_string().contains("stationary time")
+    );
+    let search = CriticalVelocitySearch { sweep: vec![f64::NAN], ..CriticalVelocitySearch::new(base.clone()) };
+    assert!(critical_velocity(&search).unwrap_err().to_string().contains("sweep speed"));
     let search = CriticalVelocitySearch { tolerance: 0.0, ..CriticalVelocitySearch::new(base) };
     assert!(critical_velocity(&search).unwrap_err().to_string().contains("tolerance"));
 }
@@ -119,7 +167,7 @@ fn a_copper_particle_deposits_on_copper_at_300_m_s_with_the_planar_impact_pressu
 /// 300 m/s, so the outcome's label itself can flip between the two; at 20
 /// cells the creep is below 1 m/s.)
 #[test]
-fn doubling_the_substrate_changes_the_outcome_little() {
+fn doubling_the_substrate_changes_the_summary_little() {
     let small = copper(10).run().unwrap().summary;
     let big = ImpactSetup { substrate_half_width: 3.0, substrate_depth: 3.0, ..copper(10) }.run().unwrap().summary;
     let close = |a: f64, b: f64, tol: f64| (a / b - 1.0).abs() < tol;

@@ -8,7 +8,7 @@
 //! sampled at $4^D$ points per cell.
 //!
 //! - **Normal impacts** run in r–z ([`ImpactGeometry::Axisymmetric`]): the
-//!   box is $[0, W d] \times [-H d, d + 1.5h + d/2]$ with a reflecting
+//!   box is $[0, W d] \times [-H d, 1.5 d + h]$ (whole cells) with a reflecting
 //!   axis and absorbing faces elsewhere (outer radius, bottom, top).
 //! - **Oblique impacts** run in 3-D on the half space $y \ge 0$
 //!   ([`ImpactGeometry::HalfSpace3d`]): the plane of incidence $y = 0$ is a
@@ -55,10 +55,12 @@
 //! [`ImpactSetup`]): *fractures* when the intact fraction is below
 //! [`FRACTURED_INTACT_FRACTION`]; else *rebounds* when the particle moves away
 //! from the substrate faster than the stationary speed (or has left contact
-//! doing so); else *deposits* when its speed has stayed below the stationary
-//! speed in contact for at least [`ImpactSetup::stationary_time`] (5 ns) up
-//! to the end; else *unsettled*. A run stops early once the particle has been
-//! out of contact and moving away for 1 ns (a rebound nothing can undo).
+//! doing so, or has left the grid); else *deposits* when its speed has stayed
+//! below the stationary speed in contact for at least
+//! [`ImpactSetup::stationary_time`] (5 ns) up to the end; else *unsettled*. A
+//! run stops early once the particle has been out of contact and moving away
+//! for 1 ns, or once half its mass has left the grid (a rebound nothing can
+//! undo).
 //!
 //! **Critical velocity** ([`critical_velocity`]): the lowest velocity whose
 //! outcome is *deposits*, found by a sweep (100 to 500 m/s in steps of 50 by
@@ -168,11 +170,11 @@ pub struct ImpactSetup {
     pub angle_degrees: f64,
     /// The grid.
     pub geometry: ImpactGeometry,
-    /// Cells per particle diameter, in [4, 400] (default 20).
+    /// Cells per particle diameter, in [4, 400] in r–z and [4, 100] in 3-D (default 20).
     pub cells_per_diameter: usize,
-    /// Substrate half-width $W$ (diameters, ≥ 1; default 1.5).
+    /// Substrate half-width $W$ (diameters, in [1, 20]; default 1.5).
     pub substrate_half_width: f64,
-    /// Substrate depth $H$ (diameters, ≥ 0.5; default 1.5).
+    /// Substrate depth $H$ (diameters, in [0.5, 20]; default 1.5).
     pub substrate_depth: f64,
     /// Simulated time (s), > 0 (default 25 ns).
     pub end_time: f64,
@@ -180,7 +182,9 @@ pub struct ImpactSetup {
     pub sample_interval: f64,
     /// Stationary speed as a fraction of the impact speed, in (0, 1) (default 0.02).
     pub stationary_fraction: f64,
-    /// How long the particle must stay stationary to deposit (s), ≥ 0 (default 5 ns).
+    /// How long the particle must stay stationary to deposit (s), ≥ 0 (default
+    /// 5 ns); a run shorter than this cannot deposit (the critical-velocity
+    /// search refuses such a set-up).
     pub stationary_time: f64,
     /// Hydrocode parameters (default: [`HydroParams::default`]).
     pub params: HydroParams,
@@ -231,7 +235,11 @@ impl ImpactSetup {
             ));
         }
         let n = self.cells_per_diameter;
-        check("cells per diameter", n as f64, (4..=400).contains(&n), "[4, 400]")?;
+        if self.geometry == ImpactGeometry::HalfSpace3d {
+            check("cells per diameter", n as f64, (4..=100).contains(&n), "[4, 100] in 3-D")?;
+        } else {
+            check("cells per diameter", n as f64, (4..=400).contains(&n), "[4, 400]")?;
+        }
         let w = self.substrate_half_width;
         check("substrate half-width (diameters)", w, (1.0..=20.0).contains(&w), "[1, 20]")?;
         let dpt = self.substrate_depth;
@@ -241,15 +249,19 @@ impl ImpactSetup {
         check("impact sample interval (s)", s, s > 0.0 && s <= self.end_time, "(0, end time]")?;
         let f = self.stationary_fraction;
         check("stationary fraction", f, f > 0.0 && f < 1.0, "(0, 1)")?;
-        check("stationary time (s)", self.stationary_time, self.stationary_time >= 0.0, ">= 0")?;
+        let st = self.stationary_time;
+        check("stationary time (s)", st, st >= 0.0, ">= 0")?;
         for (what, m) in [("particle", &self.particle), ("substrate", &self.substrate)] {
-            if m.material.strength.shear_modulus() <= 0.0 {
+            let g = m.material.strength.shear_modulus();
+            if !(g > 0.0 && g.is_finite()) {
                 return Err(HydroError::Unsupported {
                     what: format!("impact {what} `{}`: the impact needs a material with strength", m.name),
                 });
             }
             if let Some(l) = m.tensile_limit {
-                check("tensile limit (Pa)", l, l >= 0.0, ">= 0 and finite")?;
+                let name =
+                    if what == "particle" { "particle tensile limit (Pa)" } else { "substrate tensile limit (Pa)" };
+                check(name, l, l >= 0.0, ">= 0 and finite")?;
             }
         }
         self.params.validate()

@@ -93,8 +93,8 @@ pub(super) fn run<const D: usize>(
         return Err(HydroError::Unsupported { what: "impact snapshots: VTK output needs the `vtk` feature".into() });
     }
     for (t, _) in &options.snapshots {
-        if !(t.is_finite() && *t >= 0.0) {
-            return Err(HydroError::invalid("snapshot time (s)", *t, ">= 0 and finite"));
+        if !(t.is_finite() && *t >= 0.0 && *t <= setup.end_time) {
+            return Err(HydroError::invalid("snapshot time (s)", *t, "[0, end time]"));
         }
     }
     let start = Instant::now();
@@ -105,6 +105,7 @@ pub(super) fn run<const D: usize>(
     let mut next = setup.sample_interval;
     let mut max_pressure = hydro.pressure().iter().fold(0.0f64, |a, &b| a.max(b));
     let (mut had_contact, mut detached_since, mut stationary_since) = (false, None::<f64>, None::<f64>);
+    let mut gone = false;
     let mut snapshots: Vec<&(f64, PathBuf)> = options.snapshots.iter().collect();
     snapshots.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut snapshots = snapshots.into_iter().peekable();
@@ -142,7 +143,7 @@ pub(super) fn run<const D: usize>(
         stationary_since = if in_contact && speed < v_s { stationary_since.or(Some(t)) } else { None };
         let leaving = had_contact && !in_contact && s.normal_velocity < -v_s;
         detached_since = if leaving { detached_since.or(Some(t)) } else { None };
-        let gone = s.particle_mass_left < 0.5;
+        gone = s.particle_mass_left < 0.5;
         if detached_since.is_some_and(|t0| t - t0 >= DETACHED_TIME) || gone {
             break;
         }
@@ -154,10 +155,12 @@ pub(super) fn run<const D: usize>(
     let max_contact = history.iter().map(|s| s.contact_area).fold(0.0, f64::max);
     let time_stationary = stationary_since.map_or(0.0, |t0| last.time - t0);
     let speed = last.normal_velocity.hypot(last.tangential_velocity);
-    let rebounding = last.normal_velocity < -v_s || detached_since.is_some();
-    let outcome = if last.intact_fraction < FRACTURED_INTACT_FRACTION {
+    // A particle that left the grid rebounded (its intact fraction is of what is left).
+    let outcome = if gone {
+        ImpactOutcome::Rebounds
+    } else if last.intact_fraction < FRACTURED_INTACT_FRACTION {
         ImpactOutcome::Fractures
-    } else if rebounding {
+    } else if last.normal_velocity < -v_s {
         ImpactOutcome::Rebounds
     } else if stationary_since.is_some() && time_stationary >= setup.stationary_time {
         ImpactOutcome::Deposits

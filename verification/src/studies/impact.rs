@@ -136,7 +136,7 @@ fn impact_study(quick: bool) -> Result<StudyOutput, kinspray::Error> {
     if !quick {
         taylor_table(&mut md, &mut rows)?;
         particle_impacts::convergence(&mut md, &mut rows, &[20, 40, 80])?;
-        particle_impacts::critical_velocities(&mut md, &mut rows, &[10, 20])?;
+        particle_impacts::critical_velocities(&mut md, &mut rows, &[10, 20, 40])?;
         particle_impacts::symmetry_and_oblique(&mut md, &mut rows, 10)?;
         particle_impacts::extremes(&mut md, &mut rows, 10)?;
     }

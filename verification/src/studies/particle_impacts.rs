@@ -20,6 +20,8 @@ fn run_all(setups: &[ImpactSetup]) -> Result<Vec<ImpactSummary>, HydroError> {
     setups.par_iter().map(|s| s.run().map(|r| r.summary)).collect()
 }
 
+/// One impact as a JSON row; `threads` is the impact's own (each runs on one
+/// thread; several run side by side on the rayon pool).
 fn impact_row(s: &ImpactSummary) -> serde_json::Value {
     json!({
         "kind": "impact", "particle": s.particle, "substrate": s.substrate, "diameter": s.diameter,
@@ -129,9 +131,14 @@ pub fn critical_velocities(
     );
     for (p, s) in [("alumina", "alumina"), ("copper", "copper")] {
         for &n in resolutions {
-            let cv = critical_velocity(&CriticalVelocitySearch::new(setup(p, s, 300.0, n)?))?;
-            let sweep: Vec<String> =
-                cv.impacts.iter().take(9).map(|i| format!("{:.0}: {}", i.velocity, i.outcome)).collect();
+            let search = CriticalVelocitySearch::new(setup(p, s, 300.0, n)?);
+            let cv = critical_velocity(&search)?;
+            let sweep: Vec<String> = cv
+                .impacts
+                .iter()
+                .take(search.sweep.len())
+                .map(|i| format!("{:.0}: {}", i.velocity, i.outcome))
+                .collect();
             let _ = writeln!(
                 md,
                 "| {p} | {s} | {n} | {} | {} | {} | {} | {} | {:.0} | {} |",
