@@ -79,6 +79,8 @@ impl<const D: usize> Hydro<D> {
                     }
                     Err(s) => return Err(self.material_error(c, k, s)),
                 };
+                // Plus the JH-2 bulking pressure (zero for other models).
+                let p = p + m.bulking[c];
                 self.work.material_pressure[k][c] = p;
                 p_cell += m.volume[c] / total * p;
                 // With strength, the longitudinal elastic wave: c_L^2 = c^2 + 4G/(3 rho).
@@ -132,7 +134,7 @@ impl<const D: usize> Hydro<D> {
                 let (pk, cs) = self.phases[k]
                     .pressure_and_sound_speed(rho, m.energy[c])
                     .map_err(|s| self.material_error(c, k, s))?;
-                p[k] = pk;
+                p[k] = pk + m.bulking[c];
                 b[k] = rho * cs * cs;
                 b_min = b_min.min(b[k]);
                 b_max = b_max.max(b[k]);

@@ -80,11 +80,12 @@ impl<const D: usize> Hydro<D> {
                 }
                 let (rho, e) = (mass / v, m.energy[c]);
                 let error = |source| self.material_error(c, k, source);
-                if model.eos.pressure(rho, e).map_err(error)? >= threshold {
+                let bulking = m.bulking[c];
+                if model.eos.pressure(rho, e).map_err(error)? + bulking >= threshold {
                     continue;
                 }
-                // Relief density: p(rho*, e) = 0 above rho (the pressure rises with density).
-                let p = |r: f64| model.eos.pressure(r, e).map_err(error);
+                // Relief density: p(rho*, e) + bulking = 0 above rho (the pressure rises with density).
+                let p = |r: f64| model.eos.pressure(r, e).map(|p| p + bulking).map_err(error);
                 let (mut lo, mut hi) = (rho, rho * 1.01);
                 while p(hi)? < 0.0 {
                     (lo, hi) = (hi, hi * 1.1);

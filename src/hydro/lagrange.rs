@@ -277,7 +277,7 @@ impl<const D: usize> Hydro<D> {
                 }
                 let e_half = m.energy[c] - (self.work.material_pressure[k][c] + q) * dvk / mk;
                 let p = match self.phases[k].pressure(mk / v_half, e_half) {
-                    Ok(p) => p,
+                    Ok(p) => p + m.bulking[c],
                     Err(_) if self.is_trace(k, c) => {
                         self.stats.trace_failures += 1;
                         0.0

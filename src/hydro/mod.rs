@@ -6,7 +6,7 @@
 //! **Layout.** Nodes carry the velocity $u_p$; cells carry, per material $k$
 //! (including void), the volume $V_k$, mass $m_k$, specific internal energy
 //! $e_k$ and the fields strength needs (deviatoric stress, plastic strain,
-//! damage). The volume fraction is $f_k = V_k/V$.
+//! damage, JH-2 bulking). The volume fraction is $f_k = V_k/V$.
 //!
 //! **Lagrangian step** (compatible, Caramana, Burton, Shashkov & Whalen, JCP
 //! 146 (1998) 227). With corner vectors $\partial V_z/\partial x_p$ ([`HydroGrid`]),

@@ -19,7 +19,7 @@ use crate::io::checkpoint::{Checkpoint, FNV_OFFSET, fnv1a};
 use std::path::Path;
 
 /// Values per cell and material in a checkpoint: volume, mass, energy, 6 stresses, plastic strain, damage.
-const PER_MATERIAL: usize = 11;
+const PER_MATERIAL: usize = 12;
 
 impl<const D: usize> Hydro<D> {
     /// Fingerprint of the discretisation: grid, geometry, materials, tensile limits and parameters.
@@ -49,7 +49,7 @@ impl<const D: usize> Hydro<D> {
             for c in 0..self.grid.num_cells() {
                 v.extend([m.volume[c], m.mass[c], m.energy[c]]);
                 v.extend(m.stress[c]);
-                v.extend([m.plastic_strain[c], m.damage[c]]);
+                v.extend([m.plastic_strain[c], m.damage[c], m.bulking[c]]);
             }
         }
         v.extend(&self.stats.mass_outflow);
@@ -103,6 +103,7 @@ impl<const D: usize> Hydro<D> {
                 m.stress[c].copy_from_slice(&s[3..9]);
                 m.plastic_strain[c] = s[9];
                 m.damage[c] = s[10];
+                m.bulking[c] = s[11];
                 at += PER_MATERIAL;
             }
         }
@@ -160,6 +161,8 @@ impl<const D: usize> Hydro<D> {
                 columns.push(spread(&|c| m.plastic_strain[c]));
                 names.push(format!("damage {name}"));
                 columns.push(spread(&|c| m.damage[c]));
+                names.push(format!("bulking pressure {name}"));
+                columns.push(spread(&|c| m.bulking[c]));
             }
         }
         names.push("density".into());

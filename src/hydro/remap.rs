@@ -177,7 +177,7 @@ impl<const D: usize> Hydro<D> {
                     self.work.material_flux[k][q][f] = 0.0;
                 }
                 if let Some(sf) = self.work.strength_flux[k].get_mut(f) {
-                    *sf = [0.0; 8];
+                    *sf = [0.0; 9];
                 }
             }
             self.work.mass_flux[f] = 0.0;
@@ -237,11 +237,12 @@ impl<const D: usize> Hydro<D> {
                 self.work.material_flux[k][1][f] = sign * fm;
                 self.work.material_flux[k][2][f] = sign * fm * e_face;
                 if !self.work.strength_flux[k].is_empty() {
-                    let mut s8 = [0.0; 8];
-                    s8[..6].copy_from_slice(&m.stress[donor]);
-                    s8[6] = m.plastic_strain[donor];
-                    s8[7] = m.damage[donor];
-                    self.work.strength_flux[k][f] = s8.map(|x| sign * fm * x);
+                    let mut s9 = [0.0; 9];
+                    s9[..6].copy_from_slice(&m.stress[donor]);
+                    s9[6] = m.plastic_strain[donor];
+                    s9[7] = m.damage[donor];
+                    s9[8] = m.bulking[donor];
+                    self.work.strength_flux[k][f] = s9.map(|x| sign * fm * x);
                 }
                 total_mass += sign * fm;
             }
@@ -284,14 +285,16 @@ impl<const D: usize> Hydro<D> {
                 if !self.work.strength_flux[k].is_empty() && mass > 0.0 {
                     let sf = &self.work.strength_flux[k];
                     let old = m.mass[c];
-                    let mut s8 = [0.0; 8];
-                    s8[..6].copy_from_slice(&m.stress[c]);
-                    s8[6] = m.plastic_strain[c];
-                    s8[7] = m.damage[c];
-                    let new: [f64; 8] = std::array::from_fn(|q| (old * s8[q] + sf[lo][q] - sf[hi][q]) / mass);
+                    let mut s9 = [0.0; 9];
+                    s9[..6].copy_from_slice(&m.stress[c]);
+                    s9[6] = m.plastic_strain[c];
+                    s9[7] = m.damage[c];
+                    s9[8] = m.bulking[c];
+                    let new: [f64; 9] = std::array::from_fn(|q| (old * s9[q] + sf[lo][q] - sf[hi][q]) / mass);
                     m.stress[c].copy_from_slice(&new[..6]);
                     m.plastic_strain[c] = new[6];
                     m.damage[c] = new[7].clamp(0.0, 1.0);
+                    m.bulking[c] = new[8];
                 }
                 m.volume[c] = v;
                 m.mass[c] = mass;

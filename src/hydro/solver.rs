@@ -32,7 +32,7 @@ pub(super) struct Work<const D: usize> {
     /// Per material, per face of the current sweep: volume, mass, energy fluxes.
     pub material_flux: Vec<[Vec<f64>; 3]>,
     /// Per material with strength, per face: fluxes of the 8 strength fields.
-    pub strength_flux: Vec<Vec<[f64; 8]>>,
+    pub strength_flux: Vec<Vec<[f64; 9]>>,
     /// Total mass flux per face of the current sweep.
     pub mass_flux: Vec<f64>,
     /// Mass, momentum and kinetic-energy fluxes through the dual face above each node.
@@ -158,7 +158,7 @@ impl<const D: usize> Hydro<D> {
             material_flux: (0..nm).map(|_| std::array::from_fn(|_| vec![0.0; max_faces])).collect(),
             strength_flux: phases
                 .iter()
-                .map(|p| if p.has_strength() { vec![[0.0; 8]; max_faces] } else { Vec::new() })
+                .map(|p| if p.has_strength() { vec![[0.0; 9]; max_faces] } else { Vec::new() })
                 .collect(),
             mass_flux: vec![0.0; max_faces],
             dual_flux: vec![(0.0, [0.0; D], 0.0); nn],
@@ -299,6 +299,7 @@ impl<const D: usize> Hydro<D> {
             m.stress[c] = [0.0; 6];
             m.plastic_strain[c] = 0.0;
             m.damage[c] = 0.0;
+            m.bulking[c] = 0.0;
         }
         Ok(())
     }

@@ -82,6 +82,9 @@ pub struct MaterialCells {
     pub plastic_strain: Vec<f64>,
     /// Damage in [0, 1].
     pub damage: Vec<f64>,
+    /// JH-2 bulking pressure $\Delta P$ (Pa), added to the EOS pressure; zero
+    /// for every other model.
+    pub bulking: Vec<f64>,
 }
 
 impl MaterialCells {
@@ -93,6 +96,7 @@ impl MaterialCells {
             stress: vec![[0.0; 6]; n],
             plastic_strain: vec![0.0; n],
             damage: vec![0.0; n],
+            bulking: vec![0.0; n],
         }
     }
     /// Density in cell `c` (0 where the material is absent).

@@ -209,7 +209,7 @@ impl<const D: usize> Hydro<D> {
             plastic_strain: m.plastic_strain[c],
             damage: m.damage[c],
             pressure: self.work.material_pressure[k][c],
-            bulking: 0.0,
+            bulking: m.bulking[c],
         };
         let thermal = model.thermal.as_ref().expect("checked in Hydro::new");
         // The point update is a small-increment scheme (at most
@@ -317,6 +317,7 @@ impl<const D: usize> Hydro<D> {
                 m.stress[c] = point.stress_dev;
                 m.plastic_strain[c] = point.plastic_strain;
                 m.damage[c] = point.damage;
+                m.bulking[c] = point.bulking;
             }
         }
         Ok(())

@@ -272,3 +272,35 @@ fn a_normal_impact_in_3d_reproduces_the_axisymmetric_one() {
     assert!((a.final_normal_velocity - b.final_normal_velocity).abs() < 10.0, "r–z {a:?}\n3-D {b:?}");
     assert!(b.final_tangential_velocity.abs() < 0.01 * 300.0, "{b:?}");
 }
+
+/// JH-2 bulking is carried per material and cell: in a 500 m/s alumina
+/// impact (10 cells per diameter, 4 ns) damaged particle cells hold a
+/// positive bulking pressure, and every such cell's pressure is the
+/// volume-weighted sum of its materials' EOS pressures plus their bulking.
+#[test]
+fn jh2_bulking_is_carried_and_adds_to_the_pressure() {
+    use kinspray::materials::EquationOfState;
+    let mut s = ImpactSetup::new(material("alumina"), material("alumina"), 1e-6, 500.0);
+    s.cells_per_diameter = 10;
+    let mut h = s.build::<2>().unwrap();
+    h.run_to(4e-9).unwrap();
+    let m = h.material(0);
+    let bulked: Vec<usize> = (0..h.grid().num_cells()).filter(|&c| m.bulking[c] > 0.0 && m.mass[c] > 0.0).collect();
+    assert!(!bulked.is_empty(), "no bulking in a damaged alumina particle");
+    assert!(bulked.iter().all(|&c| m.damage[c] > 0.0), "bulking without damage");
+    // Every bulked cell: p = sum over the materials present of f_k (EOS_k + bulking_k).
+    for &c in &bulked {
+        let mut expected = 0.0;
+        for k in 0..2 {
+            let mk = h.material(k);
+            let Phase::Material(model) = &h.phases()[k] else { unreachable!() };
+            if mk.mass[c] > 0.0 && mk.volume[c] > 0.0 {
+                let eos = model.eos.pressure(mk.density(c), mk.energy[c]).unwrap();
+                expected += h.volume_fraction(k, c) * (eos + mk.bulking[c]);
+            }
+        }
+        let p = h.pressure()[c];
+        assert!((p - expected).abs() <= 1e-9 * p.abs().max(1e6), "cell {c}: p {p:e}, expected {expected:e}");
+    }
+    assert!(bulked.iter().any(|&c| m.bulking[c] > 1e6), "bulking below 1 MPa everywhere");
+}
