@@ -18,11 +18,13 @@
 //!   of the adjacent cells, applied implicitly (unconditionally stable). The
 //!   medium outside is taken at rest and stress-free (no ambient pressure:
 //!   a gas at pressure $p_0$ would drift out at about $p_0/Z$), which suits
-//!   solids and void. A plane wave at normal incidence leaves nearly without
-//!   reflection (an elastic wave in `tests/hydro/impact.rs`: within 3 % of
-//!   its amplitude); a plane shear wave comes back at about 40 % (a known
-//!   limit, `tests/hydro/impact.rs`), and oblique waves reflect more. Material flows out (or in)
-//!   as through a transmitting face; the work the traction takes is
+//!   solids and void. Plane longitudinal and shear waves at normal incidence
+//!   leave nearly without reflection (elastic waves in
+//!   `tests/hydro/impact.rs`: within 3 % of their amplitude); oblique waves
+//!   reflect more. Where the face meets a transmitting face, its corner
+//!   nodes count the ghost cells in the dashpot as in their load and mass.
+//!   Material flows out (or in) as through a transmitting face; the work the
+//!   traction takes is
 //!   [`super::HydroStats::absorbed_energy`].
 //! * [`BoxBoundary::FixedVelocity`]: the boundary nodes move with the given
 //!   velocity (a piston, or inflow with the adjacent cell's state).

@@ -376,16 +376,24 @@ impl<const D: usize> Hydro<D> {
                 if !on || !self.boundaries.absorbs(d, side) {
                     continue;
                 }
-                // The interior cells touching the node on this face.
+                // The cells touching the node on this face, as `accelerate`
+                // counts them: interior cells, and the ghosts beyond a
+                // transmitting face along the face (a copy of the edge cell;
+                // without them the corner nodes of the face had the ghost's
+                // load and mass but half the dashpot, and sent back a third
+                // of a shear wave).
                 'cells: for b in 0..(1usize << D) {
                     let mut i = [0isize; D];
                     let mut c = 0;
                     for e in 0..D {
                         i[e] = n[e] as isize - 1 + ((b >> e) & 1) as isize;
                         if i[e] < 0 || i[e] >= cells[e] as isize {
-                            continue 'cells;
+                            let side_e = usize::from(i[e] >= 0);
+                            if e == d || !self.boundaries.transmits(e, side_e) {
+                                continue 'cells;
+                            }
                         }
-                        c += i[e] as usize * self.grid.cell_stride(e);
+                        c += i[e].clamp(0, cells[e] as isize - 1) as usize * self.grid.cell_stride(e);
                     }
                     let corner = !b & ((1usize << D) - 1);
                     let w = self.grid.face_node_weight(i, d, corner);

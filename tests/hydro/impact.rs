@@ -58,18 +58,15 @@ fn an_absorbing_face_lets_an_elastic_wave_leave_without_reflection() {
     assert!(reflecting > 5.0, "a reflecting face should send the wave back ({reflecting} m/s)");
 }
 
-/// A shear wave (the tangential impedance $\sqrt{\rho G}$): a face moving
-/// at 10 m/s along y drives an elastic shear wave (c_s = 3.2 km/s) towards
-/// the far face. **Known limit:** the absorbing face does not take all of it.
-/// After 2.5 transits the solid near it moves at up to 14 m/s, against 20 m/s
-/// for a face free in shear (reflecting), so about 40 % of the wave comes
-/// back. The dashpot coefficient on the boundary node is the expected
-/// $h\sqrt{\rho G}$; a longitudinal wave (about 18 MPa of tension) reaches
-/// the far face before the shear wave, and its source is not pinned down. The test holds the absorbing
-/// face to at most half the reflecting face's error, so it fails if the
-/// tangential dashpot is lost.
+/// The same for a shear wave (the tangential impedance $\sqrt{\rho G}$): a
+/// face moving at 10 m/s along y drives an elastic shear wave (c_s = 3.2
+/// km/s) into an absorbing face that meets transmitting y faces at its
+/// corners; after 2.5 transits the solid moves with the driven face
+/// everywhere (within 0.3 m/s), where a face free in shear (reflecting)
+/// doubles the wave. (The corner nodes once had half the dashpot and sent
+/// back a third of the wave.)
 #[test]
-fn an_absorbing_face_takes_most_of_an_elastic_shear_wave() {
+fn an_absorbing_face_lets_an_elastic_shear_wave_leave() {
     let run = |far: BoxBoundary<2>| -> f64 {
         let n = 200;
         let length = 1e-3;
@@ -87,7 +84,7 @@ fn an_absorbing_face_takes_most_of_an_elastic_shear_wave() {
     let absorbing = run(BoxBoundary::Absorbing);
     let reflecting = run(BoxBoundary::Reflecting);
     assert!(reflecting > 8.0, "a face free in shear doubles the wave ({reflecting} m/s off)");
-    assert!(absorbing < 0.5 * reflecting, "absorbing {absorbing} m/s off, reflecting {reflecting} m/s off");
+    assert!(absorbing < 0.3, "absorbing face: the solid's velocity is off the face's by up to {absorbing} m/s");
 }
 
 #[test]
