@@ -243,6 +243,7 @@ mod tests {
             splat_diameter: 0.0,
             splat_height: 0.0,
             steps: 0,
+            trace_failures: 0,
             wall_time: 0.0,
         }
     }

@@ -70,6 +70,8 @@ pub struct ImpactSummary {
     pub splat_height: f64,
     /// Hydro steps.
     pub steps: u64,
+    /// EOS failures on traces given zero pressure ([`crate::hydro::HydroStats::trace_failures`]).
+    pub trace_failures: u64,
     /// Wall time (s).
     pub wall_time: f64,
 }
@@ -191,6 +193,7 @@ pub(super) fn run<const D: usize>(
         splat_diameter: last.splat_diameter,
         splat_height: last.splat_height,
         steps: hydro.stats().steps,
+        trace_failures: hydro.stats().trace_failures,
         wall_time: start.elapsed().as_secs_f64(),
     };
     Ok(ImpactResult { summary, history })
