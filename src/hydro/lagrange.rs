@@ -338,7 +338,12 @@ impl<const D: usize> Hydro<D> {
             }
             self.work.node_mass[p] = mass;
             let damping = self.absorbing_damping(n);
-            let free = free_components(&self.grid, &self.boundaries, n);
+            // Only nodes on an absorbing face have a dashpot (and a tally).
+            let free = if damping.iter().any(|&a| a > 0.0) {
+                free_components(&self.grid, &self.boundaries, n)
+            } else {
+                [true; D]
+            };
             let old = self.velocity[p];
             let u = &mut self.work.half_velocity[p];
             *u = old;
