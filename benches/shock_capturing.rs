@@ -4,7 +4,10 @@
 //! weak form as its high-order part, (a) with the Hennemann–Gassner indicator
 //! on smooth data (no element flagged: the cost of the indicator alone) and
 //! (b) with a fixed α = 0.5 in every element (both volume terms everywhere);
-//! the same for the split form (Ranocha); and the Zhang–Shu limiter per call
+//! the same for the split form (Ranocha); the weak form with the
+//! artificial viscosity added, (c) the Persson–Peraire sensor on smooth data
+//! (no viscosity: the sensor alone) and (d) a fixed viscosity everywhere (the
+//! sensor pass, the vertex maximum and the second-order term, BR1); and the Zhang–Shu limiter per call
 //! on admissible data (the mean and bounds pass) and on data it must limit
 //! (one negative-pressure node per element), each including a 2 MB copy of
 //! the state to undo the limiting.
@@ -16,10 +19,12 @@
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use kinspray::dg::shock_capturing::{
-    DensityTimesPressure, FixedBlending, HennemannGassner, SubcellBlending, ZhangShuLimiter,
+    ArtificialViscosity, Density, DensityTimesPressure, FixedBlending, FixedViscosity, HennemannGassner,
+    PerssonPeraire, SubcellBlending, ViscositySensor, ZhangShuLimiter,
 };
 use kinspray::dg::{
-    BoundaryConditions, Dg, DgParams, DgSpace, FluxDifferencing, Parallelism, StageLimiter, VolumeIntegral, WeakForm,
+    BoundaryConditions, Dg, DgParams, DgSpace, FluxDifferencing, Parallelism, StageLimiter, ViscousScheme,
+    VolumeIntegral, WeakForm,
 };
 use kinspray::equations::{Euler, Primitive};
 use kinspray::gas::IdealGas;
@@ -45,6 +50,25 @@ fn bench_rhs<V: VolumeIntegral<2, 4, Euler<2>>>(
 ) {
     let law = Euler::<2>::new(IdealGas::AIR);
     let mut dg = Dg::new(mesh, law, Hllc::default(), volume, BoundaryConditions::new(), params).expect("dg");
+    let u = dg.project(|x| smooth(&law, x));
+    let mut du = vec![[0.0; 4]; u.len()];
+    g.throughput(Throughput::Elements(dg.n_nodes() as u64));
+    g.bench_function(id, |b| b.iter(|| dg.rhs(black_box(&u), 0.0, &mut du).expect("rhs")));
+}
+
+/// The weak form with the artificial viscosity of `sensor` added.
+fn bench_av<S: ViscositySensor<2, 4, Euler<2>> + 'static>(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    id: BenchmarkId,
+    mesh: &UnstructuredMesh<2>,
+    sensor: S,
+    params: DgParams,
+) {
+    let law = Euler::<2>::new(IdealGas::AIR);
+    let dg = Dg::new(mesh, law, Hllc::default(), WeakForm, BoundaryConditions::new(), params).expect("dg");
+    let av =
+        ArtificialViscosity::new(dg.space(), law, sensor, ViscousScheme::Br1, BoundaryConditions::new()).expect("av");
+    let mut dg = dg.with_operator(av);
     let u = dg.project(|x| smooth(&law, x));
     let mut du = vec![[0.0; 4]; u.len()];
     g.throughput(Throughput::Elements(dg.n_nodes() as u64));
@@ -78,6 +102,8 @@ fn benches(c: &mut Criterion) {
         // The subcell flux's share: the same with the cheaper Rusanov flux on the subcell faces.
         let fv = SubcellBlending::new(WeakForm, Rusanov, half());
         bench_rhs(&mut g, id("weak+blend-all-flagged-rusanov-fv"), &mesh, fv, params);
+        bench_av(&mut g, id("weak+av-none"), &mesh, PerssonPeraire::new(Density), params);
+        bench_av(&mut g, id("weak+av-all"), &mesh, FixedViscosity::new(1e-3).expect("viscosity"), params);
         let split = FluxDifferencing(Ranocha);
         bench_rhs(&mut g, id("split"), &mesh, split, params);
         bench_rhs(

@@ -186,6 +186,28 @@ fn shock_capturing_does_not_allocate() {
             }
         });
         assert!(ok(n), "{par:?}: blending allocated {n} times in {CALLS} RHS evaluations");
+        // Artificial viscosity (sensor, vertex maximum, second-order term) and its step limit.
+        {
+            use kinspray::dg::ViscousScheme;
+            use kinspray::dg::shock_capturing::{ArtificialViscosity, Density, PerssonPeraire};
+            let space = dg.space().clone();
+            let bcs = BoundaryConditions::new().with_all(mesh.boundary_tags(), || Extrapolation);
+            let av =
+                ArtificialViscosity::new(&space, law, PerssonPeraire::new(Density), ViscousScheme::Br1, bcs).unwrap();
+            let top = av.fields(&space, &u, 0.0).unwrap().viscosity.iter().copied().fold(0.0, f64::max);
+            assert!(top > 0.0, "the jump must get viscosity, or the term is not measured");
+            let bcs = BoundaryConditions::new().with_all(mesh.boundary_tags(), || Extrapolation);
+            let hyp = kinspray::dg::HyperbolicOperator::new(&space, law, Hllc::default(), WeakForm, bcs).unwrap();
+            let mut semi = kinspray::dg::Semidiscretization::from_operator(space, hyp).with_operator(av);
+            semi.rhs(&u, 0.0, &mut du).unwrap();
+            let n = count(|| {
+                for _ in 0..CALLS {
+                    semi.rhs(&u, 0.0, &mut du).unwrap();
+                    semi.max_dt(&u, 0.0, 1.0).unwrap();
+                }
+            });
+            assert!(ok(n), "{par:?}: artificial viscosity allocated {n} times in {CALLS} RHS evaluations");
+        }
         // The limiter on data it must limit (one negative-pressure node per element).
         for e in u.chunks_mut(64) {
             e[21][4] = 0.0;

@@ -142,6 +142,9 @@ fn shock_tubes() {
 /// errors falling (density order ≥ 0.5), errors pinned; the blending alone
 /// fails the two near-vacuum cases with an error naming time, element and
 /// state (the study asserts the positivity claim, this test the failures);
+/// the same for the artificial viscosity alone (`av`) and with the limiter
+/// (`av-zs`, which finishes all three at N = 3); Becker's shock gets no
+/// artificial viscosity on 8 elements and more than the physical one on 4;
 /// the extremes (Mach 50 shock, density ratio 1e8, pressure ratio 1e10) at
 /// N = 3, 240 DOF: both limited schemes finish with positive states; the
 /// Sedov blast on 16² elements (p0 = 1e-5 and 1e-14), front within 3.5 % of R = 0.75.
@@ -154,17 +157,17 @@ fn shock_capturing() {
     }
     pin("shock_capturing", &out.results);
     let runs: Vec<_> = out.json_rows.iter().filter(|r| r.get("kind").is_none()).collect();
-    assert_eq!(runs.len(), 3 * 2 * 3, "three cases, two schemes, three resolutions");
+    assert_eq!(runs.len(), 3 * 4 * 3, "three cases, four schemes, three resolutions");
     for row in &runs {
         let (case, scheme) = (row["case"].as_str().unwrap(), row["scheme"].as_str().unwrap());
         let failure = row["failure"].as_str();
         match (scheme, case) {
-            ("blend-zs", _) | ("blend", "sod") => {
+            ("blend-zs" | "av-zs", _) | ("blend" | "av", "sod") => {
                 assert!(failure.is_none(), "{row}");
                 assert!(row["min_density"].as_f64().unwrap() > 0.0 && row["min_pressure"].as_f64().unwrap() > 0.0);
             }
-            ("blend", _) => {
-                let msg = failure.unwrap_or_else(|| panic!("blending alone is not positive: {row}"));
+            ("blend" | "av", _) => {
+                let msg = failure.unwrap_or_else(|| panic!("{scheme} alone is not positive: {row}"));
                 assert!(msg.contains("is not positive") && msg.contains("element") && msg.contains("at t ="), "{msg}");
             }
             _ => panic!("unexpected row {row}"),
@@ -173,7 +176,16 @@ fn shock_capturing() {
     // The extremes (Mach 50, density ratio 1e8, pressure ratio 1e10) at N = 3: the positivity-preserving
     // variant finishes each, every failure of the others names time, element and state.
     let extremes: Vec<_> = out.json_rows.iter().filter(|r| r["kind"] == "extreme").collect();
-    assert_eq!(extremes.len(), 3 * 5);
+    assert_eq!(extremes.len(), 3 * 7);
+    let becker: Vec<_> = out.json_rows.iter().filter(|r| r["kind"] == "smooth" && r["case"] == "becker").collect();
+    assert_eq!(becker.len(), 2);
+    for row in becker {
+        let ratio = row["av_ratio"].as_f64().unwrap();
+        match row["elements"].as_u64().unwrap() {
+            8 => assert_eq!(ratio, 0.0, "resolved (h = 1.8 l): no artificial viscosity: {row}"),
+            _ => assert!(ratio > 1.0, "under-resolved (h = 3.6 l): it switches on: {row}"),
+        }
+    }
     for row in extremes {
         match (row["scheme"].as_str().unwrap(), row["failure"].as_str()) {
             ("blend-zs" | "weak-zs", Some(f)) => panic!("{row}: {f}"),

@@ -304,25 +304,26 @@ impl<const D: usize> DgSpace<D> {
     ) -> Result<f64, DgError> {
         check_cfl(cfl)?;
         self.check_len("u", u.len())?;
-        self.diffusive_dt_range(u, t, 0..u.len(), cfl, |ui| Ok(diffusivity(ui)))
+        self.diffusive_dt_range(u, t, 0..u.len(), cfl, |i| Ok(diffusivity(&u[i])))
     }
 
     /// [`Self::diffusive_dt`] over the nodes `range` only (one element for
-    /// local time stepping), with a fallible diffusivity whose error is
-    /// named with the node. `u` has the space's length (checked by callers).
+    /// local time stepping), with a fallible diffusivity of the node index
+    /// whose error is named with the node. `u` has the space's length
+    /// (checked by callers).
     pub(crate) fn diffusive_dt_range<const NV: usize>(
         &self,
         u: &[[f64; NV]],
         t: f64,
         range: std::ops::Range<usize>,
         cfl: f64,
-        diffusivity: impl Fn(&[f64; NV]) -> Result<f64, crate::equations::StateError>,
+        diffusivity: impl Fn(usize) -> Result<f64, crate::equations::StateError>,
     ) -> Result<f64, DgError> {
         let nn = self.tensor.len();
         let mut worst: f64 = 0.0;
         for i in range {
             let ui = &u[i];
-            let nu = diffusivity(ui).map_err(|e| self.state_error(t, i / nn, i % nn, ui, e.reason.to_string()))?;
+            let nu = diffusivity(i).map_err(|e| self.state_error(t, i / nn, i % nn, ui, e.reason.to_string()))?;
             if !(nu >= 0.0 && nu.is_finite()) {
                 return Err(self.state_error(t, i / nn, i % nn, ui, format!("diffusivity {nu:e} is not in [0, inf)")));
             }

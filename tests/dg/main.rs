@@ -3,6 +3,7 @@
 //! One test binary per group (each module was its own binary before #17),
 //! so the suite links a few binaries instead of two dozen.
 
+mod artificial_viscosity;
 mod checkpoint;
 mod diagnostics;
 mod navier_stokes;

@@ -18,9 +18,23 @@ pub(super) fn apply<const D: usize, const NV: usize, L: DiffusiveLaw<D, NV>>(
     u: &[[f64; NV]],
     t: f64,
 ) -> Result<(), DgError> {
-    let ParabolicOperator { law, scheme, bcs, left_is_side0, grad, flux, boundary_state, face_flux, acc, .. } = op;
-    let (law, scheme, bcs, left_is_side0, grad, boundary_state) =
-        (&*law, *scheme, &*bcs, &*left_is_side0, &*grad, &*boundary_state);
+    let ParabolicOperator {
+        law,
+        scheme,
+        bcs,
+        left_is_side0,
+        grad,
+        flux,
+        boundary_state,
+        face_flux,
+        acc,
+        node_scale,
+        ..
+    } = op;
+    let (law, scheme, bcs, left_is_side0, grad, boundary_state, node_scale) =
+        (&*law, *scheme, &*bcs, &*left_is_side0, &*grad, &*boundary_state, &node_scale[..]);
+    // The node factor (artificial viscosity), 1 where there is none.
+    let scale = |node: usize| node_scale.get(node).copied().unwrap_or(1.0);
     let nn = space.nodes_per_element();
     let fl = space.nodes_per_face();
     let n_int = space.n_interior;
@@ -32,6 +46,10 @@ pub(super) fn apply<const D: usize, const NV: usize, L: DiffusiveLaw<D, NV>>(
             *f = law
                 .viscous_flux(&u[node], &grad[node])
                 .map_err(|err| space.state_error(t, e, i, &u[node], err.reason.to_string()))?;
+            if !node_scale.is_empty() {
+                let s = node_scale[node];
+                f.iter_mut().flatten().for_each(|v| *v *= s);
+            }
         }
         Ok(())
     })?;
@@ -39,7 +57,7 @@ pub(super) fn apply<const D: usize, const NV: usize, L: DiffusiveLaw<D, NV>>(
     let stored = |node: usize, n: &[f64; D]| normal_viscous_flux(&flux[node], n);
     let flux_at = |node: usize, ub: &[f64; NV], n: &[f64; D]| -> Result<[f64; NV], DgError> {
         law.viscous_flux(ub, &grad[node])
-            .map(|f| normal_viscous_flux(&f, n))
+            .map(|f| normal_viscous_flux(&f, n).map(|v| v * scale(node)))
             .map_err(|err| space.state_error(t, node / nn, node % nn, &u[node], err.reason.to_string()))
     };
     for_each_chunk(space.parallelism, face_flux, fl, |i, out| {

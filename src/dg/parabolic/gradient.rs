@@ -11,7 +11,7 @@ use rayon::prelude::*;
 /// Runs `job` on every `chunk`-sized piece of `data` (in parallel if asked);
 /// after a parallel failure it runs serially again so that the error is the
 /// first in order, the same in both modes (every job overwrites its piece).
-pub(super) fn for_each_chunk<T: Send, J>(p: Parallelism, data: &mut [T], chunk: usize, job: J) -> Result<(), DgError>
+pub(crate) fn for_each_chunk<T: Send, J>(p: Parallelism, data: &mut [T], chunk: usize, job: J) -> Result<(), DgError>
 where
     J: Fn(usize, &mut [T]) -> Result<(), DgError> + Sync + Send,
 {

@@ -36,11 +36,14 @@
 //! gradient variables at every node; $\mathbf w^*$ at every face node; $\mathbf q$
 //! element by element; $(\mathbf F^v\mathbf n)^*$ at every face node; the
 //! divergence element by element. Degree 0 (one node per element) has no
-//! gradient and is refused. A viscosity per node for artificial viscosity is a
-//! [`DiffusiveLaw`] whose flux reads it (the shock-capturing issue).
+//! gradient and is refused. A factor per node on the flux and the
+//! diffusivity carries the viscosity $\varepsilon_i$ of
+//! [`crate::dg::shock_capturing::ArtificialViscosity`].
 
 mod divergence;
 mod gradient;
+
+pub(crate) use gradient::for_each_chunk;
 
 use super::space::check_cfl;
 use super::{Accumulate, BoundaryCondition, BoundaryConditions, DgError, DgSpace, SpatialOperator};
@@ -115,6 +118,9 @@ pub struct ParabolicOperator<const D: usize, const NV: usize, L> {
     face_flux: Vec<[f64; NV]>,
     /// $J\dot{\mathbf u}$ of this operator before the $1/J$ scaling.
     acc: Vec<[f64; NV]>,
+    /// A factor on the viscous flux and the diffusivity at every node (the
+    /// artificial viscosity $\varepsilon_i$); empty means 1 everywhere.
+    node_scale: Vec<f64>,
     shape: [usize; 6],
 }
 
@@ -157,6 +163,7 @@ impl<const D: usize, const NV: usize, L: DiffusiveLaw<D, NV>> ParabolicOperator<
             flux: vec![[[0.0; NV]; D]; space.n_nodes()],
             face_flux: vec![[0.0; NV]; slots],
             acc: vec![[0.0; NV]; space.n_nodes()],
+            node_scale: Vec::new(),
             shape: space.shape(),
         })
     }
@@ -187,7 +194,7 @@ impl<const D: usize, const NV: usize, L: DiffusiveLaw<D, NV>> ParabolicOperator<
 
     /// FLEXI's $\text{cfl}\cdot\alpha_v(N)$ for BR1; for LDG
     /// [`LDG_STEP_FACTOR`] of it.
-    fn cfl_for(&self, space: &DgSpace<D>, cfl: f64) -> f64 {
+    pub(crate) fn cfl_for(&self, space: &DgSpace<D>, cfl: f64) -> f64 {
         let scheme = match self.scheme {
             ViscousScheme::Br1 => 1.0,
             ViscousScheme::Ldg => LDG_STEP_FACTOR,
@@ -195,7 +202,20 @@ impl<const D: usize, const NV: usize, L: DiffusiveLaw<D, NV>> ParabolicOperator<
         cfl * scheme * viscous_step_factor(space.degree())
     }
 
-    fn check(&self, space: &DgSpace<D>, len: usize) -> Result<(), DgError> {
+    /// The per-node factor on the flux and the diffusivity (empty: none;
+    /// otherwise one value per node, set by the artificial viscosity).
+    pub(crate) fn node_scale_mut(&mut self) -> &mut Vec<f64> {
+        &mut self.node_scale
+    }
+
+    /// The diffusivity at node `i` of `u`, with the node factor.
+    fn node_diffusivity(&self, u: &[[f64; NV]], i: usize) -> Result<f64, crate::equations::StateError> {
+        let nu = self.law.diffusivity(&u[i])?;
+        Ok(self.node_scale.get(i).map_or(nu, |s| nu * s))
+    }
+
+    /// That `space` has the shape this operator was built on and `len` nodes.
+    pub(crate) fn check(&self, space: &DgSpace<D>, len: usize) -> Result<(), DgError> {
         if space.shape() != self.shape {
             return Err(DgError::SizeMismatch { what: "space", expected: self.shape[0], got: space.n_nodes() });
         }
@@ -249,7 +269,7 @@ impl<const D: usize, const NV: usize, L: DiffusiveLaw<D, NV>> SpatialOperator<D,
     fn max_dt(&self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64, cfl: f64) -> Result<f64, DgError> {
         check_cfl(cfl)?;
         self.check(space, u.len())?;
-        space.diffusive_dt_range(u, t, 0..u.len(), self.cfl_for(space, cfl), |ui| self.law.diffusivity(ui))
+        space.diffusive_dt_range(u, t, 0..u.len(), self.cfl_for(space, cfl), |i| self.node_diffusivity(u, i))
     }
 
     /// The same limit with the maximum over each element's nodes.
@@ -261,7 +281,7 @@ impl<const D: usize, const NV: usize, L: DiffusiveLaw<D, NV>> SpatialOperator<D,
         let c = self.cfl_for(space, cfl);
         for (e, out) in dt.iter_mut().enumerate() {
             let lo = e * nn;
-            *out = space.diffusive_dt_range(u, t, lo..lo + nn, c, |ui| self.law.diffusivity(ui))?;
+            *out = space.diffusive_dt_range(u, t, lo..lo + nn, c, |i| self.node_diffusivity(u, i))?;
         }
         Ok(())
     }

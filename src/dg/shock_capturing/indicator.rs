@@ -282,11 +282,34 @@ pub fn modal_energy<const D: usize>(ops: &DgOperators, values: &[f64]) -> Result
     }))
 }
 
+/// The values of `variable` at the states `u` into `values`; an error names
+/// the first node where it is not finite (`what` names the user).
+#[inline(always)]
+pub(super) fn variable_values<const D: usize, const NV: usize, L, I>(
+    variable: &I,
+    law: &L,
+    u: &[[f64; NV]],
+    values: &mut [f64],
+    what: &str,
+) -> Result<(), (usize, String)>
+where
+    L: ConservationLaw<D, NV>,
+    I: IndicatorVariable<D, NV, L>,
+{
+    for (i, (v, ui)) in values.iter_mut().zip(u).enumerate() {
+        *v = variable.value(law, ui);
+        if !v.is_finite() {
+            return Err((i, format!("{what} variable `{}` is {v}", variable.name())));
+        }
+    }
+    Ok(())
+}
+
 /// Runs `f` on a zeroed stack scratch of exactly `len` values (at most
 /// [`MAX_ELEMENT_NODES`]), from the smallest of three size classes, so that
 /// a small element does not clear 32 KB per call.
 #[inline]
-fn with_scratch<R>(len: usize, f: impl FnOnce(&mut [f64]) -> R) -> R {
+pub(super) fn with_scratch<R>(len: usize, f: impl FnOnce(&mut [f64]) -> R) -> R {
     if len <= 64 {
         f(&mut [0.0; 64][..len])
     } else if len <= 512 {
@@ -300,11 +323,33 @@ fn with_scratch<R>(len: usize, f: impl FnOnce(&mut [f64]) -> R) -> R {
 /// modal coefficients); `modes.len()` is `n^D`, `n = ops.n()`.
 #[inline(always)]
 fn modal_energy_in_place<const D: usize, N: LineLength>(ops: &DgOperators, n: N, modes: &mut [f64]) -> f64 {
-    let n = n.get();
-    let nn = modes.len();
-    if n == 1 {
+    if n.get() == 1 {
         return 0.0;
     }
+    let (total, clip1, clip2) = mode_energies::<D, N>(ops, n, modes);
+    let ratio = |a: f64, b: f64| if b > 0.0 { a / b } else { 0.0 };
+    let first = ratio(total - clip1, total);
+    if n.get() == 2 { first } else { first.max(ratio(clip1 - clip2, clip1)) }
+}
+
+/// The share of the modes whose largest index is $N$ in the energy of the
+/// nodal values `modes` (overwritten by the modal coefficients), the
+/// Persson–Peraire $S_e$: zero at degree 0 and for a zero field.
+#[inline(always)]
+pub(super) fn highest_mode_fraction<const D: usize, N: LineLength>(ops: &DgOperators, n: N, modes: &mut [f64]) -> f64 {
+    if n.get() == 1 {
+        return 0.0;
+    }
+    let (total, clip1, _) = mode_energies::<D, N>(ops, n, modes);
+    if total > 0.0 { (total - clip1) / total } else { 0.0 }
+}
+
+/// Transforms the nodal values `modes` to orthonormal Legendre modes in
+/// place and returns $(E, E_1, E_2)$ of the module documentation.
+#[inline(always)]
+fn mode_energies<const D: usize, N: LineLength>(ops: &DgOperators, n: N, modes: &mut [f64]) -> (f64, f64, f64) {
+    let n = n.get();
+    let nn = modes.len();
     let v = &ops.to_modal;
     let mut line = [0.0; MAX_DEGREE + 1];
     let mut s = 1;
@@ -335,9 +380,7 @@ fn modal_energy_in_place<const D: usize, N: LineLength>(ops: &DgOperators, n: N,
             clip2 += e;
         }
     });
-    let ratio = |a: f64, b: f64| if b > 0.0 { a / b } else { 0.0 };
-    let first = ratio(total - clip1, total);
-    if n == 2 { first } else { first.max(ratio(clip1 - clip2, clip1)) }
+    (total, clip1, clip2)
 }
 
 impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, I: IndicatorVariable<D, NV, L>>
@@ -352,12 +395,7 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, I: IndicatorVar
             return Err((0, format!("{} states for an element of {nn} nodes", u.len())));
         };
         let energy = with_scratch(nn, |modes| {
-            for (i, (v, ui)) in modes.iter_mut().zip(u).enumerate() {
-                *v = self.variable.value(law, ui);
-                if !v.is_finite() {
-                    return Err((i, format!("shock indicator variable `{}` is {v}", self.variable.name())));
-                }
-            }
+            variable_values(&self.variable, law, u, modes, "shock indicator")?;
             Ok(modal_energy_in_place::<D, N>(ops, n, modes))
         })?;
         // The energy of finite values is a ratio of sums of squares, in [0, 1].

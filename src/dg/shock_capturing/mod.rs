@@ -8,6 +8,11 @@
 //!   J. Comput. Phys. 426 (2021) 109935) on a chosen [`IndicatorVariable`]
 //!   (ρp by default), or a [`FixedBlending`]. Any [`crate::riemann`] flux
 //!   serves the subcell faces.
+//! * [`ArtificialViscosity`]: an added operator $\nabla\cdot(\varepsilon\nabla\mathbf u)$
+//!   through the second-order operator, with $\varepsilon$ per element from
+//!   a [`ViscositySensor`] ([`PerssonPeraire`]'s modal sensor and ramp, or a
+//!   [`FixedViscosity`]), made continuous through the vertices, capped,
+//!   and in the step limit.
 //! * [`ZhangShuLimiter`]: the positivity-preserving limiter of Zhang & Shu
 //!   (J. Comput. Phys. 229 (2010) 8918) as a [`crate::dg::StageLimiter`],
 //!   with its Courant number and a [`BoundsMonitor`] (minimum density,
@@ -27,10 +32,15 @@
 //! [`crate::dg::HyperbolicOperator::volume_cache`] after each right-hand
 //! side ([`SubcellBlending::alpha_per_node`] for VTK output).
 
+mod artificial_viscosity;
 mod indicator;
 mod subcell_blending;
 mod zhang_shu;
 
+pub use artificial_viscosity::{
+    ArtificialViscosity, ConservedDiffusion, ElementViscosity, FixedViscosity, PP_RAMP_HALF_WIDTH, PP_THRESHOLD_OFFSET,
+    PP_VISCOSITY_SCALE, PerssonPeraire, SENSOR_FLOOR, ViscosityFields, ViscositySensor,
+};
 pub use indicator::{
     BlendingIndicator, Component, Density, DensityTimesPressure, FixedBlending, HennemannGassner, IndicatorVariable,
     Pressure, SHARPNESS, THRESHOLD_A, THRESHOLD_C, modal_energy,

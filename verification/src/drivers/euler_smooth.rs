@@ -28,8 +28,12 @@
 
 use super::MeshSpec;
 use super::dg_scalar::{integrate_ck45, mean_element_size, reduced_dt};
-use kinspray::dg::shock_capturing::{DensityTimesPressure, HennemannGassner, SubcellBlending};
-use kinspray::dg::{BoundaryConditions, Dg, DgError, DgParams, Dirichlet, FluxDifferencing, VolumeIntegral, WeakForm};
+use kinspray::dg::shock_capturing::{
+    ArtificialViscosity, Density, DensityTimesPressure, HennemannGassner, PerssonPeraire, SubcellBlending,
+};
+use kinspray::dg::{
+    BoundaryConditions, Dg, DgError, DgParams, Dirichlet, FluxDifferencing, ViscousScheme, VolumeIntegral, WeakForm,
+};
 use kinspray::equations::{ConservationLaw, Euler, Primitive};
 use kinspray::gas::IdealGas;
 use kinspray::mesh::UnstructuredMesh;
@@ -83,6 +87,9 @@ pub enum EulerForm {
     /// Hennemann et al. (2021) indicator on ρp (defaults): a smooth flow
     /// should not switch it on.
     Blended,
+    /// The weak form with the Persson–Peraire artificial viscosity on ρ
+    /// (defaults, BR1): a smooth flow should not switch it on either.
+    Viscosity,
 }
 
 impl EulerForm {
@@ -92,6 +99,7 @@ impl EulerForm {
             EulerForm::Weak => "weak/HLLC",
             EulerForm::SplitRanocha => "split-Ranocha/HLLC",
             EulerForm::Blended => "blend(split-Ranocha, FV-HLLC, HG rho*p)/HLLC",
+            EulerForm::Viscosity => "weak/HLLC + AV(Persson-Peraire rho)",
         }
     }
 }
@@ -198,9 +206,18 @@ where
     macro_rules! go {
         ($sol:expr, $source:expr) => {
             match form {
-                EulerForm::Weak => {
-                    run_with(mesh, law, Hllc::default(), WeakForm, $sol, $source, degree, case.t_end(), h, h0)
-                }
+                EulerForm::Weak | EulerForm::Viscosity => run_with(
+                    mesh,
+                    law,
+                    Hllc::default(),
+                    WeakForm,
+                    $sol,
+                    ($source, form == EulerForm::Viscosity),
+                    degree,
+                    case.t_end(),
+                    h,
+                    h0,
+                ),
                 EulerForm::Blended => run_with(
                     mesh,
                     law,
@@ -211,7 +228,7 @@ where
                         HennemannGassner::new(DensityTimesPressure),
                     ),
                     $sol,
-                    $source,
+                    ($source, false),
                     degree,
                     case.t_end(),
                     h,
@@ -223,7 +240,7 @@ where
                     Hllc::default(),
                     FluxDifferencing(Ranocha),
                     $sol,
-                    $source,
+                    ($source, false),
                     degree,
                     case.t_end(),
                     h,
@@ -270,7 +287,7 @@ fn run_with<const D: usize, const NV: usize, F, V, S>(
     flux: F,
     volume: V,
     sol: S,
-    with_source: bool,
+    (with_source, viscosity): (bool, bool),
     degree: usize,
     t_end: f64,
     h: f64,
@@ -287,7 +304,11 @@ where
         let s = bc_sol.clone();
         Dirichlet(move |x: &[f64; D], t: f64| s.at(x, t))
     });
-    let mut dg = Dg::new(mesh, law, flux, volume, bcs, DgParams { degree, ..Default::default() })?;
+    let mut dg = Dg::new(mesh, law, flux, volume, bcs.clone(), DgParams { degree, ..Default::default() })?;
+    if viscosity {
+        let term = ArtificialViscosity::new(dg.space(), law, PerssonPeraire::new(Density), ViscousScheme::Br1, bcs)?;
+        dg = dg.with_operator(term);
+    }
     if with_source {
         dg = dg.with_source(ManufacturedSource { law, solution: sol.clone() });
     }

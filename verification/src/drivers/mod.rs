@@ -30,8 +30,8 @@ pub use nozzle::{
     area_mach, choked_mass_flux, nozzle_mesh, outlet_reflection, planar_discharge_coefficient, run_nozzle, wall_height,
 };
 pub use ns_exact::{
-    CHANNEL_HEIGHT, CHANNEL_VELOCITY, ExactFlow, becker, becker_errors, becker_gas, channel_errors, couette,
-    ns_exact_convergence, poiseuille,
+    CHANNEL_HEIGHT, CHANNEL_VELOCITY, ExactFlow, becker, becker_errors, becker_gas, becker_viscosity_ratio,
+    channel_errors, couette, ns_exact_convergence, poiseuille,
 };
 pub use rk_order::{RkMethod, default_steps, rk_convergence, rk_stability_interval};
 pub use sedov::{SEDOV_ENERGY, SEDOV_RADIUS, SedovRun, run_sedov};

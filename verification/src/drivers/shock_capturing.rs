@@ -9,7 +9,10 @@
 //!   Hennemann et al. (2021) indicator on ρp (α_max = 0.5, α_min = 0.001, smoothing);
 //! * `blend-zs`: `blend` with Rusanov surface and subcell fluxes and the
 //!   Zhang–Shu limiter (the positivity-preserving variant);
-//! * `weak-zs`: the weak form with the Rusanov flux and the Zhang–Shu limiter.
+//! * `weak-zs`: the weak form with the Rusanov flux and the Zhang–Shu limiter;
+//! * `av`: the weak form, HLLC, with the Persson–Peraire artificial
+//!   viscosity on ρ (defaults of [`PerssonPeraire`], BR1);
+//! * `av-zs`: `av` with the Rusanov flux and the Zhang–Shu limiter.
 //!
 //! The limited schemes use Rusanov because its dissipation speed is the
 //! nodal $|v| + c$ of `max_dt`, for which the Zhang–Shu mean-positivity
@@ -40,9 +43,13 @@
 //! over every step. A run that produces an inadmissible state stops with the
 //! DG error (time, element, node, state) as its failure.
 
-use kinspray::dg::shock_capturing::{DensityTimesPressure, HennemannGassner, SubcellBlending, ZhangShuLimiter};
+use kinspray::dg::shock_capturing::{
+    ArtificialViscosity, Density, DensityTimesPressure, HennemannGassner, PerssonPeraire, SubcellBlending,
+    ZhangShuLimiter,
+};
 use kinspray::dg::{
-    BoundaryConditions, Dg, DgError, DgParams, DgSpace, Dirichlet, FluxDifferencing, VolumeIntegral, WeakForm,
+    BoundaryConditions, Dg, DgError, DgParams, DgSpace, Dirichlet, FluxDifferencing, ViscousScheme, VolumeIntegral,
+    WeakForm,
 };
 use kinspray::equations::{Euler, Primitive};
 use kinspray::gas::IdealGas;
@@ -66,16 +73,22 @@ pub enum CaptureScheme {
     BlendZhangShu,
     /// The weak form with the Zhang–Shu limiter.
     WeakZhangShu,
+    /// The weak form with the Persson–Peraire artificial viscosity.
+    Viscosity,
+    /// `Viscosity` with the Zhang–Shu limiter.
+    ViscosityZhangShu,
 }
 
 impl CaptureScheme {
     /// Every scheme.
-    pub const ALL: [CaptureScheme; 5] = [
+    pub const ALL: [CaptureScheme; 7] = [
         CaptureScheme::Weak,
         CaptureScheme::Split,
         CaptureScheme::Blend,
         CaptureScheme::BlendZhangShu,
         CaptureScheme::WeakZhangShu,
+        CaptureScheme::Viscosity,
+        CaptureScheme::ViscosityZhangShu,
     ];
 
     /// Name for reports.
@@ -86,11 +99,16 @@ impl CaptureScheme {
             CaptureScheme::Blend => "blend",
             CaptureScheme::BlendZhangShu => "blend-zs",
             CaptureScheme::WeakZhangShu => "weak-zs",
+            CaptureScheme::Viscosity => "av",
+            CaptureScheme::ViscosityZhangShu => "av-zs",
         }
     }
 
-    /// Whether the scheme claims positivity (it has the Zhang–Shu limiter).
+    /// Whether the scheme claims positivity: the Zhang–Shu limiter on a
+    /// purely hyperbolic scheme, whose element means its condition covers.
     pub fn claims_positivity(&self) -> bool {
+        // `av-zs` does not: the viscous face fluxes change the element means,
+        // outside the Zhang–Shu mean condition, and it fails Toro 3 at N = 2, 4.
         matches!(self, CaptureScheme::BlendZhangShu | CaptureScheme::WeakZhangShu)
     }
 }
@@ -249,25 +267,32 @@ pub(crate) fn evolve_scheme(
     let hg = || HennemannGassner::new(DensityTimesPressure);
     let split = FluxDifferencing(Ranocha);
     match scheme {
-        CaptureScheme::Weak => evolve(problem, Hllc::default(), WeakForm, false, run),
-        CaptureScheme::Split => evolve(problem, Hllc::default(), split, false, run),
+        CaptureScheme::Weak => evolve(problem, Hllc::default(), WeakForm, false, false, run),
+        CaptureScheme::Split => evolve(problem, Hllc::default(), split, false, false, run),
         CaptureScheme::Blend => {
-            evolve(problem, Hllc::default(), SubcellBlending::new(split, Hllc::default(), hg()), false, run)
+            evolve(problem, Hllc::default(), SubcellBlending::new(split, Hllc::default(), hg()), false, false, run)
         }
-        CaptureScheme::BlendZhangShu => evolve(problem, Rusanov, SubcellBlending::new(split, Rusanov, hg()), true, run),
-        CaptureScheme::WeakZhangShu => evolve(problem, Rusanov, WeakForm, true, run),
+        CaptureScheme::BlendZhangShu => {
+            evolve(problem, Rusanov, SubcellBlending::new(split, Rusanov, hg()), true, false, run)
+        }
+        CaptureScheme::WeakZhangShu => evolve(problem, Rusanov, WeakForm, true, false, run),
+        CaptureScheme::Viscosity => evolve(problem, Hllc::default(), WeakForm, false, true, run),
+        CaptureScheme::ViscosityZhangShu => evolve(problem, Rusanov, WeakForm, true, true, run),
     }
 }
 
 /// Runs `problem` on `run.elements` elements at `run.degree` (its boundary
 /// data imposed as Dirichlet states at both ends, SSP RK3 at [`capture_courant`], [`limited_step`] with retries when
-/// `zhang_shu`), recording steps, retries, positivity and the flagged
-/// elements in `run`; the space, the final state and the final time.
+/// `zhang_shu`, the Persson–Peraire artificial viscosity added when
+/// `viscosity`), recording steps, retries, positivity and the flagged
+/// elements (α > 0, or ε > 0 with the viscosity) in `run`; the space, the
+/// final state and the final time.
 pub(crate) fn evolve<F: NumericalFlux<1, 3, Euler<1>>, V: VolumeIntegral<1, 3, Euler<1>>>(
     problem: &Problem<'_>,
     surface: F,
     volume: V,
     zhang_shu: bool,
+    viscosity: bool,
     run: &mut CapturedTubeRun,
 ) -> Result<(DgSpace<1>, Vec<[f64; 3]>, f64), String> {
     let gas = IdealGas::new(problem.gamma, kinspray::gas::R_AIR).map_err(|e| e.to_string())?;
@@ -284,7 +309,15 @@ pub(crate) fn evolve<F: NumericalFlux<1, 3, Euler<1>>, V: VolumeIntegral<1, 3, E
         })
     });
     let params = DgParams { degree: run.degree, parallelism: kinspray::dg::Parallelism::Serial };
-    let mut dg = Dg::new(&mesh, law, surface, volume, bcs, params).map_err(|e| e.to_string())?;
+    let mut dg = Dg::new(&mesh, law, surface, volume, bcs.clone(), params).map_err(|e| e.to_string())?;
+    let sensor = PerssonPeraire::new(Density);
+    let av = |space: &DgSpace<1>| {
+        ArtificialViscosity::new(space, law, sensor.clone(), ViscousScheme::Br1, bcs.clone()).map_err(|e| e.to_string())
+    };
+    if viscosity {
+        let term = av(dg.space())?;
+        dg = dg.with_operator(term);
+    }
     if zhang_shu {
         dg = dg.with_limiter(ZhangShuLimiter::new(law));
     }
@@ -318,7 +351,12 @@ pub(crate) fn evolve<F: NumericalFlux<1, 3, Euler<1>>, V: VolumeIntegral<1, 3, E
     let mut du = vec![[0.0; 3]; u.len()];
     dg.rhs(&u, t, &mut du).map_err(|e| e.to_string())?;
     let cache = dg.first_operator().volume_cache();
-    run.flagged_elements = cache.chunks(2).filter(|c| c[0] > 0.0).count();
+    run.flagged_elements = if viscosity {
+        let f = av(dg.space())?.fields(dg.space(), &u, t).map_err(|e| e.to_string())?;
+        f.element_viscosity.iter().filter(|&&v| v > 0.0).count()
+    } else {
+        cache.chunks(2).filter(|c| c[0] > 0.0).count()
+    };
     Ok((dg.space().clone(), u, t))
 }
 

@@ -4,10 +4,11 @@
 use super::{bounded, vortex_levels};
 use crate::drivers::{
     CaptureScheme, CapturedTubeRun, EulerCase, EulerForm, SEDOV_ENERGY, SEDOV_RADIUS, SHU_OSHER_REFERENCE_DOFS,
-    ShuOsherRun, capture_courant, euler_convergence, extreme_cases, run_captured_tube, run_sedov, run_shu_osher,
-    shock_tube_cases, shu_osher_reference,
+    ShuOsherRun, becker_errors, becker_viscosity_ratio, capture_courant, euler_convergence, extreme_cases,
+    run_captured_tube, run_sedov, run_shu_osher, shock_tube_cases, shu_osher_reference,
 };
 use crate::study::{ExtraPlot, Study, StudyOutput, Tier};
+use kinspray::dg::ViscousScheme;
 use kinspray::verify::{ConvergenceResult, least_squares_order};
 use rayon::prelude::*;
 use std::fmt::Write;
@@ -21,7 +22,7 @@ impl Study for ShockCapturing {
         "shock-capturing"
     }
     fn description(&self) -> &'static str {
-        "DG N = 1-4 with subcell FV blending and the Zhang-Shu limiter on Sod, Lax, Toro 1-5 and Leblanc, by DOF"
+        "DG N = 1-4 with subcell FV blending, artificial viscosity and the Zhang-Shu limiter on Sod, Lax, Toro 1-5 and Leblanc, by DOF"
     }
     fn intro(&self) -> &'static str {
         INTRO
@@ -38,9 +39,9 @@ pub const FULL_DOFS: [usize; 5] = [120, 240, 480, 960, 1920];
 /// 3 (the quick tier's regression guard; measured 2.8 %).
 pub const SEDOV_TOLERANCE_16: f64 = 0.035;
 
-/// Smallest least-squares L1 density order (finest three) required of a
-/// scheme that claims positivity: 0.5 (a contact smeared over $O(h^{1/2})$
-/// by first-order subcells is the worst case).
+/// Smallest least-squares L1 density order (finest three) required of
+/// `blend-zs`, `av` and `av-zs` where they finish: 0.5 (a contact smeared
+/// over $O(h^{1/2})$ by first-order subcells is the worst case).
 pub const REQUIRED_DENSITY_ORDER: f64 = 0.5;
 
 fn shock_capturing(quick: bool) -> Result<StudyOutput, String> {
@@ -49,7 +50,12 @@ fn shock_capturing(quick: bool) -> Result<StudyOutput, String> {
         let pick = ["sod", "toro-2-123", "leblanc"];
         (
             all_cases.into_iter().filter(|c| pick.contains(&c.name)).collect(),
-            vec![CaptureScheme::Blend, CaptureScheme::BlendZhangShu],
+            vec![
+                CaptureScheme::Blend,
+                CaptureScheme::BlendZhangShu,
+                CaptureScheme::Viscosity,
+                CaptureScheme::ViscosityZhangShu,
+            ],
             vec![3],
             vec![240, 480, 960],
         )
@@ -138,7 +144,10 @@ fn shock_capturing(quick: bool) -> Result<StudyOutput, String> {
                     runs.iter().map(|r| ((r.dofs as f64).log10(), r.l1_density.log10())).collect(),
                 ));
             }
-            if *scheme == CaptureScheme::BlendZhangShu {
+            if matches!(
+                scheme,
+                CaptureScheme::BlendZhangShu | CaptureScheme::Viscosity | CaptureScheme::ViscosityZhangShu
+            ) {
                 let r = ConvergenceResult::new(
                     "shock-capturing",
                     &format!("{} / {}", c.name, scheme.name()),
@@ -307,25 +316,54 @@ fn shock_capturing(quick: bool) -> Result<StudyOutput, String> {
         // Smooth flow must not be touched: the vortex at N = 3 with the blending on keeps its order.
         let levels = vortex_levels(3, false);
         let mesh = bounded(levels[0], levels.len());
-        let vortex =
-            euler_convergence::<2, 4>(EulerCase::Vortex, EulerForm::Blended, 3, &mesh).map_err(|e| e.to_string())?;
-        let _ = writeln!(
-            md,
-            "\n## Smooth flow: the isentropic vortex at N = 3 with the blending on\n\nThe `euler-vortex` case \
-             (Cartesian levels {levels:?}), split form with the blending as above; required L2 order ≥ N + 1 − 0.2 \
-             = 3.8 for every variable, as without capturing.\n\n| norm | observed order | errors |\n|---|---:|---|"
-        );
-        for r in &vortex {
+        for (form, scheme, what) in [
+            (EulerForm::Blended, "blend", "split form with the blending as above"),
+            (EulerForm::Viscosity, "av", "weak form with the Persson–Peraire viscosity on ρ (defaults)"),
+        ] {
+            let vortex = euler_convergence::<2, 4>(EulerCase::Vortex, form, 3, &mesh).map_err(|e| e.to_string())?;
             let _ = writeln!(
                 md,
-                "| {} | {:.2} | {:?} |",
-                r.norm,
-                r.observed_order,
-                r.error.iter().map(|e| format!("{e:.3e}")).collect::<Vec<_>>()
+                "\n## Smooth flow: the isentropic vortex at N = 3 with `{scheme}`\n\nThe `euler-vortex` case \
+                 (Cartesian levels {levels:?}), {what}; required L2 order ≥ N + 1 − 0.2 = 3.8 for every variable, \
+                 as without capturing.\n\n| norm | observed order | errors |\n|---|---:|---|"
             );
-            rows.push(serde_json::json!({"kind": "smooth", "case": "vortex", "scheme": "blend", "degree": 3, "norm": r.norm, "observed_order": r.observed_order}));
+            for r in &vortex {
+                let _ = writeln!(
+                    md,
+                    "| {} | {:.2} | {:?} |",
+                    r.norm,
+                    r.observed_order,
+                    r.error.iter().map(|e| format!("{e:.3e}")).collect::<Vec<_>>()
+                );
+                rows.push(serde_json::json!({"kind": "smooth", "case": "vortex", "scheme": scheme, "degree": 3, "norm": r.norm, "observed_order": r.observed_order}));
+            }
+            results.extend(vortex);
         }
-        results.extend(vortex);
+    }
+    // Becker's viscous shock with the artificial viscosity: small against the physical one once resolved.
+    let becker_cells: &[usize] = if quick { &[4, 8] } else { &[2, 4, 8, 16, 32] };
+    let _ = writeln!(
+        md,
+        "\n## Becker's viscous shock with the artificial viscosity (N = 3)\n\nThe `ns-exact` case (μ = 0.16875, \
+         shock thickness parameter l = 0.28125 on [−2, 2]) with the Persson–Peraire viscosity on ρ added (defaults): \
+         the largest ratio ε ρ/μ of the artificial to the physical kinematic viscosity over the initial and final \
+         states, and L2(ρ) at t = 0.5 with and without it.\n\n| elements | h/l | ε ρ/μ max | L2 ρ with AV | L2 ρ without |\n\
+         |---:|---:|---:|---:|---:|"
+    );
+    for &cells in becker_cells {
+        let (ratio, e) = becker_viscosity_ratio(3, cells).map_err(|e| e.to_string())?;
+        let (plain, _) = becker_errors(3, ViscousScheme::Br1, cells).map_err(|e| e.to_string())?;
+        let _ = writeln!(
+            md,
+            "| {cells} | {:.2} | {ratio:.3e} | {:.3e} | {:.3e} |",
+            4.0 / cells as f64 / 0.28125,
+            e[0],
+            plain[0]
+        );
+        rows.push(
+            serde_json::json!({"kind": "smooth", "case": "becker", "scheme": "av", "degree": 3, "elements": cells,
+            "av_ratio": ratio, "l2_density": e[0], "l2_density_without": plain[0]}),
+        );
     }
     let _ = writeln!(md, "\nCourant numbers (units of `max_dt`): {}.", {
         let v: Vec<String> = [1, 2, 3, 4].iter().map(|&p| format!("N = {p}: {:.3}", capture_courant(p))).collect();
@@ -345,16 +383,18 @@ fn shorten(s: &str) -> String {
 }
 
 const INTRO: &str = "DG of degree N = 1–4 on the shock tubes of the `shock-tubes` study (Sod, Lax, Toro 1–5, \
-Leblanc) with five schemes and SSP RK3 at Courant number min(0.4, 0.9/N): `weak` (plain weak form, HLLC), `split` \
+Leblanc) with seven schemes and SSP RK3 at Courant number min(0.4, 0.9/N): `weak` (plain weak form, HLLC), `split` \
 (flux differencing with Ranocha's entropy-conservative flux, HLLC), `blend` (`split` blended with the HLLC subcell \
 finite volume by the Hennemann et al. 2021 indicator on ρp, α_max = 0.5, α_min = 0.001, smoothing), `blend-zs` \
 (`blend` with Rusanov surface and subcell fluxes and the Zhang–Shu limiter: the positivity-preserving variant) and \
-`weak-zs` (the weak form, Rusanov, with the limiter alone). The limited schemes use Rusanov because the Zhang–Shu \
+`weak-zs` (the weak form, Rusanov, with the limiter alone), `av` (the weak form, HLLC, with the Persson–Peraire \
+artificial viscosity on ρ, defaults c0 = 3, κ = 1, ε0 = λh/N, BR1) and `av-zs` (`av` with Rusanov and the limiter; it \
+does not claim positivity: the viscous face fluxes change the element means outside the Zhang–Shu condition). The limited schemes use Rusanov because the Zhang–Shu \
 mean-positivity condition, Courant number 1/N in `max_dt` units, is proven for the Lax–Friedrichs flux in the nodal \
 wave speeds (HLL-type fluxes need 1/(2N) in their bounding speeds). The exact solution is imposed at both ends (Dirichlet). Errors are L1 norms by the LGL quadrature of the nodal errors at the final time, \
 by degrees of freedom (elements × (N + 1)); overshoot is the largest nodal density outside the exact range, relative \
 to that range; min ρ and min p are over every step; `flagged` counts the elements with α > 0 at the final time. \
 A limited scheme whose stage goes bad (wave speeds outgrowing the step's) retries the step at half the step, \
 at most 10 times (`retries`). Requirements: every run of a scheme that claims positivity (`-zs`) finishes; \
-`blend-zs` reaches L1 density order ≥ 0.5 over the finest three resolutions; the other schemes are reported (the plain schemes are expected to fail on the strong cases: \
+`blend-zs`, `av` and `av-zs` reach L1 density order ≥ 0.5 over the finest three resolutions where they finish; the other schemes are reported (the plain schemes are expected to fail on the strong cases: \
 that is what the capturing is for).";

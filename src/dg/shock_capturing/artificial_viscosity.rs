@@ -1,0 +1,605 @@
+//! Artificial viscosity: the term $\nabla\cdot(\varepsilon\,\nabla\mathbf u)$
+//! on every conserved variable, with a viscosity $\varepsilon(\mathbf x) \ge 0$
+//! (m²/s) from a shock sensor, through the second-order operator
+//! ([`crate::dg::ParabolicOperator`] with the law [`ConservedDiffusion`]).
+//!
+//! **Per element.** A [`ViscositySensor`] gives each element $e$ a
+//! viscosity $\varepsilon_e$ from its nodal states and its length
+//! $h_e = |\Omega_e|^{1/D}$. [`PerssonPeraire`] (Persson & Peraire, AIAA
+//! 2006-112) looks at the share of the highest modes of a sensor variable
+//! $\phi$ (ρ by default, as PyFR): with $\phi$ in orthonormal Legendre modes
+//! $m_{\mathbf k}$ on the element,
+//! $$S_e = \frac{\sum_{\max_d k_d = N} m_{\mathbf k}^2}{\sum_{\mathbf k} m_{\mathbf k}^2}
+//!   = \frac{\langle\phi - \hat\phi, \phi - \hat\phi\rangle}{\langle\phi, \phi\rangle},
+//! \qquad s_e = \log_{10} S_e,$$
+//! where $\hat\phi$ drops the modes whose largest index is $N$ (the
+//! tensor-product reading of "truncated to degree $N - 1$"), and
+//! $$\varepsilon_e = \min\Big(\varepsilon_{\max},\;
+//!   r(s_e)\,c_\varepsilon\,\lambda_e\,\frac{h_e}{N}\Big),\qquad
+//! r(s) = \begin{cases} 0 & s < s_0 - \kappa\\
+//!   \tfrac12\big(1 + \sin\tfrac{\pi (s - s_0)}{2\kappa}\big) & |s - s_0| \le \kappa\\
+//!   1 & s > s_0 + \kappa\end{cases},\qquad s_0 = -(c_0 + 4\log_{10} N),$$
+//! with $\lambda_e$ the largest wave speed $\max_{i,d}\lambda_{\max}(\mathbf u_i,
+//! \mathbf e_d)$ over the element's nodes ($|v_d| + c$ for Euler). The ramp
+//! and $s_0 \sim \log_{10} N^{-4}$ are Persson & Peraire's (their §3; the
+//! form is PyFR's `shocksensor.mako` and mirgecom's `artificial_viscosity`,
+//! `navier-stokes-and-shock-capturing.md` §4.1); $\varepsilon_0 = c_\varepsilon
+//! \lambda h/N$ is their scaling with $c_\varepsilon$ a parameter, so the
+//! viscosity has SI units in any problem (PyFR asks for an absolute
+//! `max-artvisc` instead; [`PerssonPeraire::with_max_viscosity`] is that cap).
+//! Defaults, chosen here and measured in the `shock-capturing` study
+//! (`docs/theory/shock-capturing.md` §3): $c_0 = 3$ (PyFR's documented
+//! example has $c_0 = 2$, mirgecom's double Mach example $c_0 \approx 4.1$),
+//! $\kappa = 1$ (mirgecom), $c_\varepsilon = 1$, no cap.
+//!
+//! **Continuous.** Every mesh vertex takes the largest $\varepsilon_e$ of the
+//! elements that share it (found through the face connectivity, periodic
+//! faces included), and $\varepsilon$ is interpolated multilinearly in the
+//! reference coordinates inside each element (as PyFR's current master, with
+//! a maximum at the vertices). So $\varepsilon$ is continuous, never exceeds
+//! the largest element value nearby, and reaches one element beyond a
+//! flagged one.
+//!
+//! **The term.** $\mathbf F^v_d = \varepsilon\,\partial_d\mathbf u$ on every
+//! conserved variable, lifted and differentiated by the second-order operator
+//! (BR1 or LDG) with the per-node viscosity. It is in divergence form, so it
+//! conserves every variable. Where every $\varepsilon_e$ is zero the operator
+//! adds nothing and costs only the sensor. The step limit
+//! ([`SpatialOperator::max_dt`]) is the diffusive one of
+//! [`crate::dg::DgSpace::diffusive_dt`] with the nodal $\varepsilon$.
+//! Boundary conditions are the caller's: a wall condition of Navier–Stokes
+//! lets the artificial mass flux through the wall (its viscous flux keeps the
+//! mass component), so give walls a [`crate::dg::boundary_conditions::SlipWall`]
+//! here, whose viscous flux keeps only the normal momentum.
+//!
+//! The sensor sees the state the operator is applied to (every Runge–Kutta
+//! stage), and [`SpatialOperator::max_dt`] evaluates it afresh: the step
+//! limit is that of the state it is asked about.
+
+use super::for_each_tensor_node;
+use super::indicator::{IndicatorVariable, highest_mode_fraction, variable_values, with_scratch};
+use crate::dg::kernel::{KernelJob, LineLength, dispatch};
+use crate::dg::parabolic::for_each_chunk;
+use crate::dg::space::check_cfl;
+use crate::dg::{
+    Accumulate, BoundaryConditions, DgError, DgOperators, DgSpace, ParabolicOperator, SpatialOperator, ViscousScheme,
+};
+use crate::equations::{ConservationLaw, DiffusiveLaw, StateError};
+use crate::real::Real;
+use std::sync::{Mutex, PoisonError};
+
+/// The diffusive law of artificial viscosity: gradient variables $\mathbf u$,
+/// flux $\mathbf F^v_d = \partial_d\mathbf u$ and diffusivity 1 (the
+/// operator scales both by the nodal $\varepsilon$); the first-order part
+/// and the admissibility check are those of the wrapped law.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConservedDiffusion<L>(pub L);
+
+impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> ConservationLaw<D, NV> for ConservedDiffusion<L> {
+    fn variable_names(&self) -> [&'static str; NV] {
+        self.0.variable_names()
+    }
+    fn flux<T: Real>(&self, u: &[T; NV], normal: &[T; D]) -> [T; NV] {
+        self.0.flux(u, normal)
+    }
+    fn max_wave_speed<T: Real>(&self, u: &[T; NV], normal: &[T; D]) -> T {
+        self.0.max_wave_speed(u, normal)
+    }
+    fn check_state<T: Real>(&self, u: &[T; NV]) -> Result<(), StateError> {
+        self.0.check_state(u)
+    }
+}
+
+impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> DiffusiveLaw<D, NV> for ConservedDiffusion<L> {
+    #[inline(always)]
+    fn gradient_variables<T: Real>(&self, u: &[T; NV]) -> [T; NV] {
+        *u
+    }
+    #[inline(always)]
+    fn viscous_flux<T: Real>(&self, _u: &[T; NV], grad: &[[T; NV]; D]) -> Result<[[T; NV]; D], StateError> {
+        Ok(*grad)
+    }
+    fn diffusivity(&self, _u: &[f64; NV]) -> Result<f64, StateError> {
+        Ok(1.0)
+    }
+}
+
+/// What a sensor found in one element.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ElementViscosity {
+    /// The sensor's value (for [`PerssonPeraire`], $s_e = \log_{10} S_e$, at
+    /// least [`SENSOR_FLOOR`]).
+    pub sensor: f64,
+    /// $\varepsilon_e$ (m²/s), finite and at least 0.
+    pub viscosity: f64,
+}
+
+/// The lowest sensor value reported: $\log_{10} S_e$ of a field without
+/// highest modes is $-\infty$, reported as this.
+pub const SENSOR_FLOOR: f64 = -30.0;
+
+/// A rule for the viscosity of one element.
+pub trait ViscositySensor<const D: usize, const NV: usize, L: ConservationLaw<D, NV>>: Clone + Send + Sync {
+    /// $\varepsilon_e$ and the sensor value of an element with node states
+    /// `u` (tensor order, degree `ops.degree()` ≥ 1, `n` = `ops.n()` nodes
+    /// per direction as a [`LineLength`]) and length `size` (m);
+    /// an error names the node (an index into `u`) and what is wrong.
+    fn element_viscosity<N: LineLength>(
+        &self,
+        law: &L,
+        ops: &DgOperators,
+        n: N,
+        u: &[[f64; NV]],
+        size: f64,
+    ) -> Result<ElementViscosity, (usize, String)>;
+    /// Name for reports.
+    fn name(&self) -> &'static str;
+    /// Checks the sensor against the law (default: nothing to check).
+    fn validate(&self) -> Result<(), DgError> {
+        Ok(())
+    }
+}
+
+/// The same viscosity $\varepsilon$ (m²/s) in every element: a fixed
+/// dissipation, and the check of the operator against a physical viscosity.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FixedViscosity(f64);
+
+impl FixedViscosity {
+    /// $\varepsilon$ everywhere; an error unless in $[0, \infty)$.
+    pub fn new(viscosity: f64) -> Result<Self, DgError> {
+        if !(viscosity >= 0.0 && viscosity.is_finite()) {
+            return Err(invalid("viscosity", format!("{viscosity} must be in [0, inf) m^2/s")));
+        }
+        Ok(Self(viscosity))
+    }
+
+    /// $\varepsilon$ (m²/s).
+    pub fn value(&self) -> f64 {
+        self.0
+    }
+}
+
+impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> ViscositySensor<D, NV, L> for FixedViscosity {
+    /// The sensor value is 0.
+    fn element_viscosity<N: LineLength>(
+        &self,
+        _: &L,
+        _: &DgOperators,
+        _: N,
+        _: &[[f64; NV]],
+        _: f64,
+    ) -> Result<ElementViscosity, (usize, String)> {
+        Ok(ElementViscosity { sensor: 0.0, viscosity: self.0 })
+    }
+    fn name(&self) -> &'static str {
+        "constant"
+    }
+}
+
+/// The default $c_0$ of [`PerssonPeraire`] (see the module documentation).
+pub const PP_THRESHOLD_OFFSET: f64 = 3.0;
+/// The default ramp half-width $\kappa$ of [`PerssonPeraire`] (mirgecom's default).
+pub const PP_RAMP_HALF_WIDTH: f64 = 1.0;
+/// The default $c_\varepsilon$ of [`PerssonPeraire`].
+pub const PP_VISCOSITY_SCALE: f64 = 1.0;
+
+/// The Persson–Peraire (2006) modal sensor with the smooth ramp (see the
+/// module documentation), on the variable `I`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PerssonPeraire<I> {
+    variable: I,
+    offset: f64,
+    half_width: f64,
+    scale: f64,
+    max_viscosity: f64,
+}
+
+impl<I> PerssonPeraire<I> {
+    /// The sensor on `variable` with the defaults [`PP_THRESHOLD_OFFSET`],
+    /// [`PP_RAMP_HALF_WIDTH`], [`PP_VISCOSITY_SCALE`] and no cap.
+    pub fn new(variable: I) -> Self {
+        Self {
+            variable,
+            offset: PP_THRESHOLD_OFFSET,
+            half_width: PP_RAMP_HALF_WIDTH,
+            scale: PP_VISCOSITY_SCALE,
+            max_viscosity: f64::INFINITY,
+        }
+    }
+
+    /// $c_0$ in $s_0 = -(c_0 + 4\log_{10}N)$: larger switches on earlier;
+    /// an error unless finite.
+    pub fn with_threshold_offset(mut self, c0: f64) -> Result<Self, DgError> {
+        if !c0.is_finite() {
+            return Err(invalid("threshold_offset", format!("{c0} must be finite")));
+        }
+        self.offset = c0;
+        Ok(self)
+    }
+
+    /// The ramp half-width $\kappa$ (decades of $S_e$); an error unless
+    /// positive and finite.
+    pub fn with_ramp_half_width(mut self, kappa: f64) -> Result<Self, DgError> {
+        if !(kappa > 0.0 && kappa.is_finite()) {
+            return Err(invalid("ramp_half_width", format!("{kappa} must be in (0, inf)")));
+        }
+        self.half_width = kappa;
+        Ok(self)
+    }
+
+    /// $c_\varepsilon$ in $\varepsilon_0 = c_\varepsilon\lambda h/N$; an error
+    /// unless in $[0, \infty)$.
+    pub fn with_viscosity_scale(mut self, c: f64) -> Result<Self, DgError> {
+        if !(c >= 0.0 && c.is_finite()) {
+            return Err(invalid("viscosity_scale", format!("{c} must be in [0, inf)")));
+        }
+        self.scale = c;
+        Ok(self)
+    }
+
+    /// The cap $\varepsilon_{\max}$ (m²/s); an error unless positive
+    /// (infinity means no cap).
+    pub fn with_max_viscosity(mut self, eps: f64) -> Result<Self, DgError> {
+        if !(eps > 0.0) {
+            return Err(invalid("max_viscosity", format!("{eps} must be in (0, inf]")));
+        }
+        self.max_viscosity = eps;
+        Ok(self)
+    }
+
+    /// The variable the sensor looks at.
+    pub fn variable(&self) -> &I {
+        &self.variable
+    }
+
+    /// $(c_0, \kappa, c_\varepsilon, \varepsilon_{\max})$.
+    pub fn parameters(&self) -> (f64, f64, f64, f64) {
+        (self.offset, self.half_width, self.scale, self.max_viscosity)
+    }
+
+    /// $s_0 = -(c_0 + 4\log_{10}N)$ at degree `degree` ≥ 1.
+    pub fn threshold(&self, degree: usize) -> f64 {
+        -(self.offset + 4.0 * (degree.max(1) as f64).log10())
+    }
+
+    /// The ramp $r(s) \in [0, 1]$ at degree `degree`; $r(-\infty) = 0$, and
+    /// a NaN sensor gives 0.
+    pub fn ramp(&self, s: f64, degree: usize) -> f64 {
+        let x = s - self.threshold(degree);
+        if x.is_nan() || x < -self.half_width {
+            0.0
+        } else if x > self.half_width {
+            1.0
+        } else {
+            0.5 * (1.0 + (std::f64::consts::FRAC_PI_2 * x / self.half_width).sin())
+        }
+    }
+}
+
+impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, I: IndicatorVariable<D, NV, L>>
+    ViscositySensor<D, NV, L> for PerssonPeraire<I>
+{
+    fn element_viscosity<N: LineLength>(
+        &self,
+        law: &L,
+        ops: &DgOperators,
+        n: N,
+        u: &[[f64; NV]],
+        size: f64,
+    ) -> Result<ElementViscosity, (usize, String)> {
+        let nn = ops.n().pow(D as u32);
+        let Some(u) = u.get(..nn) else {
+            return Err((0, format!("{} states for an element of {nn} nodes", u.len())));
+        };
+        let fraction = with_scratch(nn, |modes| {
+            variable_values(&self.variable, law, u, modes, "viscosity sensor")?;
+            Ok(highest_mode_fraction::<D, N>(ops, n, modes))
+        })?;
+        let sensor = if fraction > 0.0 { fraction.log10().max(SENSOR_FLOOR) } else { SENSOR_FLOOR };
+        let degree = ops.degree();
+        let r = self.ramp(sensor, degree);
+        if r == 0.0 || self.scale == 0.0 {
+            return Ok(ElementViscosity { sensor, viscosity: 0.0 });
+        }
+        let mut speed: f64 = 0.0;
+        for (i, ui) in u.iter().enumerate() {
+            for d in 0..D {
+                let e: [f64; D] = std::array::from_fn(|k| if k == d { 1.0 } else { 0.0 });
+                let s = law.max_wave_speed(ui, &e);
+                if !(s >= 0.0 && s.is_finite()) {
+                    return Err((i, format!("wave speed {s} for the artificial viscosity")));
+                }
+                speed = speed.max(s);
+            }
+        }
+        let viscosity = (r * self.scale * speed * size / degree as f64).min(self.max_viscosity);
+        Ok(ElementViscosity { sensor, viscosity })
+    }
+
+    fn name(&self) -> &'static str {
+        "persson-peraire"
+    }
+
+    fn validate(&self) -> Result<(), DgError> {
+        self.variable.validate()
+    }
+}
+
+fn invalid(field: &'static str, reason: String) -> DgError {
+    DgError::InvalidParameter { field, reason }
+}
+
+/// The viscosity at a state: per element and per node, for output.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ViscosityFields {
+    /// The sensor value of each node's element (element-constant; VTK).
+    pub sensor: Vec<f64>,
+    /// $\varepsilon$ (m²/s) at every node, continuous across elements.
+    pub viscosity: Vec<f64>,
+    /// $\varepsilon_e$ per element (before the vertex maximum).
+    pub element_viscosity: Vec<f64>,
+}
+
+/// Buffers of the viscosity field, reused by every evaluation.
+#[derive(Debug, Default)]
+struct Field {
+    element: Vec<ElementViscosity>,
+    corner: Vec<f64>,
+    node: Vec<f64>,
+}
+
+/// The sensor pass over every element as a job for [`dispatch`].
+struct Sense<'a, const D: usize, const NV: usize, L, S> {
+    law: &'a L,
+    sensor: &'a S,
+    space: &'a DgSpace<D>,
+    u: &'a [[f64; NV]],
+    t: f64,
+    size: &'a [f64],
+    element: &'a mut [ElementViscosity],
+}
+
+impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySensor<D, NV, L>> KernelJob
+    for Sense<'_, D, NV, L, S>
+{
+    type Output = Result<(), DgError>;
+    fn run<N: LineLength>(self, n: N) -> Self::Output {
+        let Sense { law, sensor, space, u, t, size, element } = self;
+        let (nn, ops) = (space.nodes_per_element(), space.operators());
+        for_each_chunk(space.parallelism, element, 1, |e, out| {
+            let ue = &u[e * nn..(e + 1) * nn];
+            out[0] = sensor
+                .element_viscosity(law, ops, n, ue, size[e])
+                .map_err(|(i, reason)| space.state_error(t, e, i, &ue[i.min(nn - 1)], reason))?;
+            Ok(())
+        })
+    }
+}
+
+/// The artificial-viscosity term of a law `L` with sensor `S`, an added
+/// [`SpatialOperator`] (see the module documentation).
+pub struct ArtificialViscosity<const D: usize, const NV: usize, L, S> {
+    law: L,
+    sensor: S,
+    inner: ParabolicOperator<D, NV, ConservedDiffusion<L>>,
+    /// $h_e$ (m) per element.
+    size: Vec<f64>,
+    /// Pairs of coincident element corners across interior faces (slots
+    /// `e * 2^D + corner`).
+    links: Vec<[u32; 2]>,
+    field: Mutex<Field>,
+    /// Whether the last [`SpatialOperator::apply`] had any viscosity (else
+    /// the inner operator's boundary fluxes are stale and zero is right).
+    active: bool,
+}
+
+impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySensor<D, NV, L>>
+    ArtificialViscosity<D, NV, L, S>
+{
+    /// The term on `space` for `law`, with `sensor`, the second-order
+    /// `scheme` and boundary conditions `bcs` (every tag, see the module
+    /// documentation for walls). Errors: degree 0, a sensor that does not
+    /// fit the law, a tag without a condition.
+    pub fn new(
+        space: &DgSpace<D>,
+        law: L,
+        sensor: S,
+        scheme: ViscousScheme,
+        bcs: BoundaryConditions<D, NV>,
+    ) -> Result<Self, DgError> {
+        sensor.validate()?;
+        let inner = ParabolicOperator::new(space, ConservedDiffusion(law.clone()), scheme, bcs)?;
+        let (n, nn, ne) = (space.operators().n(), space.nodes_per_element(), space.n_elements());
+        let w = space.operators().weights();
+        let mut size = vec![0.0; ne];
+        for (e, h) in size.iter_mut().enumerate() {
+            let mut volume = 0.0;
+            for_each_tensor_node::<D>(n, |m, idx| {
+                let weight: f64 = idx.iter().take(D).map(|&k| w[k]).product();
+                volume += weight / space.inv_jacobian[e * nn + m];
+            });
+            *h = volume.powf(1.0 / D as f64);
+        }
+        let corner_of = |node: usize| -> Option<u32> {
+            let (e, mut local) = (node / nn, node % nn);
+            let mut c = 0;
+            for d in 0..D {
+                let k = local % n;
+                local /= n;
+                if k == n - 1 {
+                    c |= 1 << d;
+                } else if k != 0 {
+                    return None;
+                }
+            }
+            Some((e * (1 << D) + c) as u32)
+        };
+        let fl = space.nodes_per_face();
+        let mut links = Vec::new();
+        for i in 0..space.n_interior_faces() {
+            let (left, right) = (&space.face_nodes[2 * i * fl..], &space.face_nodes[(2 * i + 1) * fl..]);
+            for k in 0..fl {
+                if let (Some(a), Some(b)) = (corner_of(left[k] as usize), corner_of(right[k] as usize)) {
+                    links.push([a, b]);
+                }
+            }
+        }
+        let field = Field {
+            element: vec![ElementViscosity::default(); ne],
+            corner: vec![0.0; ne << D],
+            node: vec![0.0; space.n_nodes()],
+        };
+        Ok(Self { law, sensor, inner, size, links, field: Mutex::new(field), active: false })
+    }
+
+    /// The sensor.
+    pub fn sensor(&self) -> &S {
+        &self.sensor
+    }
+
+    /// $h_e$ (m) of every element.
+    pub fn element_sizes(&self) -> &[f64] {
+        &self.size
+    }
+
+    /// The sensor and the viscosity of the state `u` at time `t` (for VTK
+    /// output and reports; allocates).
+    pub fn fields(&self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64) -> Result<ViscosityFields, DgError> {
+        self.inner.check(space, u.len())?;
+        let mut field = self.field.lock().unwrap_or_else(PoisonError::into_inner);
+        self.evaluate(space, u, t, &mut field)?;
+        let nn = space.nodes_per_element();
+        Ok(ViscosityFields {
+            sensor: field.element.iter().flat_map(|v| std::iter::repeat_n(v.sensor, nn)).collect(),
+            viscosity: field.node.clone(),
+            element_viscosity: field.element.iter().map(|v| v.viscosity).collect(),
+        })
+    }
+
+    /// The viscosity of `u` into `field`; whether any element has some.
+    fn evaluate(&self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64, field: &mut Field) -> Result<bool, DgError> {
+        let Field { element, corner, node } = field;
+        let nn = space.nodes_per_element();
+        let (law, sensor, size, ops) = (&self.law, &self.sensor, &self.size[..], space.operators());
+        dispatch(ops.n(), Sense { law, sensor, space, u, t, size, element })?;
+        if element.iter().all(|v| v.viscosity == 0.0) {
+            node.iter_mut().for_each(|v| *v = 0.0);
+            return Ok(false);
+        }
+        let corners = 1 << D;
+        for (c, v) in corner.chunks_mut(corners).zip(element.iter()) {
+            c.iter_mut().for_each(|x| *x = v.viscosity);
+        }
+        // The maximum spreads one face per sweep; a vertex shared by k
+        // elements needs at most k / 2 sweeps.
+        loop {
+            let mut changed = false;
+            for &[a, b] in &self.links {
+                let (a, b) = (a as usize, b as usize);
+                if corner[a] != corner[b] {
+                    let m = corner[a].max(corner[b]);
+                    (corner[a], corner[b]) = (m, m);
+                    changed = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        let (n, xi, corner) = (ops.n(), &ops.nodes, &*corner);
+        for_each_chunk(space.parallelism, node, nn, |e, out| {
+            let ce = &corner[e * corners..(e + 1) * corners];
+            for_each_tensor_node::<D>(n, |m, idx| {
+                out[m] = (0..corners)
+                    .map(|c| {
+                        let w: f64 = (0..D)
+                            .map(|d| {
+                                let x = xi[idx[d]];
+                                if (c >> d) & 1 == 1 { 0.5 * (1.0 + x) } else { 0.5 * (1.0 - x) }
+                            })
+                            .product();
+                        w * ce[c]
+                    })
+                    .sum();
+            });
+            Ok(())
+        })?;
+        Ok(true)
+    }
+}
+
+impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySensor<D, NV, L>> SpatialOperator<D, NV>
+    for ArtificialViscosity<D, NV, L, S>
+{
+    /// The sensor, the continuous viscosity, then the second-order operator
+    /// with it (nothing where every element's viscosity is zero). Errors
+    /// name the time, element, node and state.
+    fn apply(
+        &mut self,
+        space: &DgSpace<D>,
+        u: &[[f64; NV]],
+        t: f64,
+        du: &mut [[f64; NV]],
+        mode: Accumulate,
+    ) -> Result<(), DgError> {
+        self.inner.check(space, u.len())?;
+        space.check_len("du", du.len())?;
+        // The buffers leave the lock while `evaluate` borrows `self` (moving
+        // the vectors allocates nothing).
+        let mut field = std::mem::take(self.field.get_mut().unwrap_or_else(PoisonError::into_inner));
+        let result = self.evaluate(space, u, t, &mut field);
+        if let Ok(true) = result {
+            self.inner.node_scale_mut().clone_from(&field.node);
+        }
+        *self.field.get_mut().unwrap_or_else(PoisonError::into_inner) = field;
+        self.active = false;
+        self.active = result?;
+        if !self.active {
+            if mode == Accumulate::Overwrite {
+                du.iter_mut().for_each(|d| *d = [0.0; NV]);
+            }
+            return Ok(());
+        }
+        self.inner.apply(space, u, t, du, mode)
+    }
+
+    /// The diffusive limit of [`DgSpace::diffusive_dt`] with the nodal
+    /// viscosity of `u` and the second-order operator's Courant number;
+    /// infinite where there is none.
+    fn max_dt(&self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64, cfl: f64) -> Result<f64, DgError> {
+        check_cfl(cfl)?;
+        self.inner.check(space, u.len())?;
+        let mut field = self.field.lock().unwrap_or_else(PoisonError::into_inner);
+        if !self.evaluate(space, u, t, &mut field)? {
+            return Ok(f64::INFINITY);
+        }
+        let c = self.inner.cfl_for(space, cfl);
+        space.diffusive_dt_range(u, t, 0..u.len(), c, |i| Ok(field.node[i]))
+    }
+
+    /// The same limit with the maximum over each element's nodes.
+    fn element_dt(&self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64, cfl: f64, dt: &mut [f64]) -> Result<(), DgError> {
+        check_cfl(cfl)?;
+        self.inner.check(space, u.len())?;
+        space.check_elements("dt", dt.len())?;
+        let mut field = self.field.lock().unwrap_or_else(PoisonError::into_inner);
+        let active = self.evaluate(space, u, t, &mut field)?;
+        let (nn, c) = (space.nodes_per_element(), self.inner.cfl_for(space, cfl));
+        for (e, out) in dt.iter_mut().enumerate() {
+            let lo = e * nn;
+            *out = if active {
+                space.diffusive_dt_range(u, t, lo..lo + nn, c, |i| Ok(field.node[i]))?
+            } else {
+                f64::INFINITY
+            };
+        }
+        Ok(())
+    }
+
+    /// The inner operator's boundary fluxes, or none when the last
+    /// evaluation had no viscosity.
+    fn add_boundary_flux(&self, space: &DgSpace<D>, out: &mut [[f64; NV]]) -> Result<(), DgError> {
+        if self.active { self.inner.add_boundary_flux(space, out) } else { space.check_boundary_len(out.len()) }
+    }
+}
