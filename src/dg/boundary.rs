@@ -56,8 +56,9 @@ pub trait BoundaryCondition<const D: usize, const NV: usize>: Send + Sync {
 
     /// The outward normal viscous flux (per unit area, along the unit
     /// normal) at the same node, given `computed`, the flux the operator
-    /// evaluated from the gradient state and the interior gradient. Default:
-    /// `computed`.
+    /// evaluated from the gradient state and the interior gradient (with
+    /// the operator's node factor, e.g. an artificial viscosity, already
+    /// applied). Default: `computed`.
     fn viscous_flux(
         &self,
         _inner: &[f64; NV],

@@ -3,13 +3,13 @@
 //! operator, its step limit and its input checks.
 
 use kinspray::basis::vandermonde::orthonormal_legendre;
-use kinspray::dg::kernel::Dynamic;
+use kinspray::dg::kernel::{Dynamic, LineLength};
 use kinspray::dg::shock_capturing::{
     ArtificialViscosity, Density, DensityTimesPressure, ElementViscosity, FixedViscosity, PerssonPeraire, SENSOR_FLOOR,
     ViscositySensor,
 };
 use kinspray::dg::{
-    Accumulate, BoundaryConditions, DgError, DgOperators, DgParams, DgSpace, ParabolicOperator, Parallelism,
+    Accumulate, BoundaryConditions, DgError, DgOperators, DgParams, DgSpace, Dirichlet, ParabolicOperator, Parallelism,
     SpatialOperator, ViscousScheme,
 };
 use kinspray::equations::{AdvectionDiffusion, Euler, LinearAdvection, Primitive};
@@ -154,38 +154,178 @@ fn the_viscosity_is_continuous_and_bounded_by_the_element_values() {
 }
 
 /// A constant viscosity on linear advection is the advection–diffusion
-/// operator with that diffusivity: the same right-hand side and step limit.
+/// operator with that diffusivity: the same right-hand side and step limit,
+/// on a periodic mesh and on a bounded one with Dirichlet data (the
+/// boundary flux path).
 #[test]
 fn a_constant_viscosity_is_the_advection_diffusion_operator() {
-    let mesh = perturbed_square(4);
     let nu = 2.5e-3;
-    for scheme in [ViscousScheme::Br1, ViscousScheme::Ldg] {
-        let space = DgSpace::new(&mesh, DgParams { degree: 4, parallelism: Parallelism::Serial }).unwrap();
-        let law = LinearAdvection::new([1.0, -0.5]);
-        let mut av =
-            ArtificialViscosity::new(&space, law, FixedViscosity::new(nu).unwrap(), scheme, BoundaryConditions::new())
-                .unwrap();
-        let ad = AdvectionDiffusion::new([1.0, -0.5], nu).unwrap();
-        let mut visc = ParabolicOperator::new(&space, ad, scheme, BoundaryConditions::new()).unwrap();
-        let u = space.project(|x| [(6.0 * x[0]).sin() * (4.0 * x[1]).cos() + x[0] * x[1]]);
-        let (mut a, mut b) = (vec![[0.0]; u.len()], vec![[0.0]; u.len()]);
-        av.apply(&space, &u, 0.0, &mut a, Accumulate::Overwrite).unwrap();
-        visc.apply(&space, &u, 0.0, &mut b, Accumulate::Overwrite).unwrap();
-        let scale = b.iter().map(|v| v[0].abs()).fold(0.0, f64::max);
-        assert!(scale > 0.0);
-        for (x, y) in a.iter().zip(&b) {
-            assert!((x[0] - y[0]).abs() <= 1e-14 * scale, "{scheme}: {} vs {}", x[0], y[0]);
+    let g = |x: &[f64; 2], _t: f64| [(6.0 * x[0]).sin() * (4.0 * x[1]).cos() + x[0] * x[1]];
+    for (mesh, bounded) in [(perturbed_square(4), false), (bounded_square(4), true)] {
+        for scheme in [ViscousScheme::Br1, ViscousScheme::Ldg] {
+            let space = DgSpace::new(&mesh, DgParams { degree: 4, parallelism: Parallelism::Serial }).unwrap();
+            let law = LinearAdvection::new([1.0, -0.5]);
+            let bcs = || BoundaryConditions::new().with_all(mesh.boundary_tags(), || Dirichlet(g));
+            let mut av =
+                ArtificialViscosity::new(&space, law, FixedViscosity::new(nu).unwrap(), scheme, bcs()).unwrap();
+            let ad = AdvectionDiffusion::new([1.0, -0.5], nu).unwrap();
+            let mut visc = ParabolicOperator::new(&space, ad, scheme, bcs()).unwrap();
+            assert_eq!(!mesh.boundary_tags().is_empty(), bounded);
+            let u = space.project(|x| [(6.0 * x[0]).sin() * (4.0 * x[1]).cos() + x[0] * x[1]]);
+            let (mut a, mut b) = (vec![[0.0]; u.len()], vec![[0.0]; u.len()]);
+            av.apply(&space, &u, 0.0, &mut a, Accumulate::Overwrite).unwrap();
+            visc.apply(&space, &u, 0.0, &mut b, Accumulate::Overwrite).unwrap();
+            let scale = b.iter().map(|v| v[0].abs()).fold(0.0, f64::max);
+            assert!(scale > 0.0);
+            for (x, y) in a.iter().zip(&b) {
+                assert!((x[0] - y[0]).abs() <= 1e-14 * scale, "{scheme}: {} vs {}", x[0], y[0]);
+            }
+            let (da, db) = (av.max_dt(&space, &u, 0.0, 0.9).unwrap(), visc.max_dt(&space, &u, 0.0, 0.9).unwrap());
+            assert!((da - db).abs() <= 1e-15 * db, "{scheme}: {da} vs {db}");
+            let (mut ea, mut eb) = (vec![0.0; space.n_elements()], vec![0.0; space.n_elements()]);
+            av.element_dt(&space, &u, 0.0, 0.9, &mut ea).unwrap();
+            visc.element_dt(&space, &u, 0.0, 0.9, &mut eb).unwrap();
+            assert_eq!(ea, eb);
+            // Add mode adds the same term.
+            let mut c = vec![[1.0]; u.len()];
+            av.apply(&space, &u, 0.0, &mut c, Accumulate::Add).unwrap();
+            assert!(c.iter().zip(&a).all(|(c, a)| (c[0] - 1.0 - a[0]).abs() <= 1e-14 * scale.max(1.0)));
+            // The same boundary fluxes.
+            let nb = space.n_boundary_faces() * space.nodes_per_face();
+            let (mut fa, mut fb) = (vec![[0.0]; nb], vec![[0.0]; nb]);
+            av.add_boundary_flux(&space, &mut fa).unwrap();
+            visc.add_boundary_flux(&space, &mut fb).unwrap();
+            assert!(fa.iter().zip(&fb).all(|(x, y)| (x[0] - y[0]).abs() <= 1e-14 * scale));
+            assert_eq!(fa.iter().any(|v| v[0] != 0.0), bounded);
         }
-        let (da, db) = (av.max_dt(&space, &u, 0.0, 0.9).unwrap(), visc.max_dt(&space, &u, 0.0, 0.9).unwrap());
-        assert!((da - db).abs() <= 1e-15 * db, "{scheme}: {da} vs {db}");
-        let (mut ea, mut eb) = (vec![0.0; space.n_elements()], vec![0.0; space.n_elements()]);
-        av.element_dt(&space, &u, 0.0, 0.9, &mut ea).unwrap();
-        visc.element_dt(&space, &u, 0.0, 0.9, &mut eb).unwrap();
-        assert_eq!(ea, eb);
-        // Add mode adds the same term.
-        let mut c = vec![[1.0]; u.len()];
-        av.apply(&space, &u, 0.0, &mut c, Accumulate::Add).unwrap();
-        assert!(c.iter().zip(&a).all(|(c, a)| (c[0] - 1.0 - a[0]).abs() <= 1e-14 * scale.max(1.0)));
+    }
+}
+
+fn bounded_square(n: usize) -> UnstructuredMesh<2> {
+    let mut mesh = CartesianMesh::<2>::cube(0.0, 1.0, n, false).build().unwrap();
+    mesh.perturb(0.2, 7).unwrap();
+    mesh
+}
+
+/// A sensor whose viscosity is 1e-3 m²/s times the element's mean nodal
+/// state: on $u = x^2$ over [0.5, 1.5] it rises from element to element.
+#[derive(Clone, Copy, Debug)]
+struct MeanState;
+
+impl ViscositySensor<1, 1, LinearAdvection<1>> for MeanState {
+    fn element_viscosity<N: LineLength>(
+        &self,
+        _: &LinearAdvection<1>,
+        _: &DgOperators,
+        _: N,
+        u: &[[f64; 1]],
+        _: f64,
+    ) -> Result<ElementViscosity, (usize, String)> {
+        Ok(ElementViscosity { sensor: 0.0, viscosity: 1e-3 * u.iter().map(|v| v[0]).sum::<f64>() / u.len() as f64 })
+    }
+    fn name(&self) -> &'static str {
+        "mean-state"
+    }
+}
+
+/// A viscosity that varies: with the element values rising left to right,
+/// each vertex takes its right element's value and ε is linear inside each
+/// element; on $u = x^2$ (Dirichlet ends) $\varepsilon u'$ is quadratic, so
+/// at N = 3 the term is exactly $(\varepsilon\,2x)' = 2\varepsilon + 2x\varepsilon'$
+/// at every node, for BR1 and LDG.
+#[test]
+fn a_varying_viscosity_gives_the_exact_divergence_of_a_polynomial_flux() {
+    let mesh = CartesianMesh::<1>::new([0.5], [1.5], [6], [false]).build().unwrap();
+    let space = DgSpace::new(&mesh, DgParams { degree: 3, parallelism: Parallelism::Serial }).unwrap();
+    let exact = |x: &[f64; 1], _t: f64| [x[0] * x[0]];
+    let u = space.project(|x| exact(x, 0.0));
+    let nn = space.nodes_per_element();
+    let element: Vec<f64> = u.chunks(nn).map(|e| 1e-3 * e.iter().map(|v| v[0]).sum::<f64>() / nn as f64).collect();
+    assert!(element.windows(2).all(|w| w[1] > w[0]));
+    let vertex: Vec<f64> = (0..=6).map(|k| element[k.min(5)]).collect();
+    let h = 1.0 / 6.0;
+    for scheme in [ViscousScheme::Br1, ViscousScheme::Ldg] {
+        let bcs = BoundaryConditions::new().with_all(mesh.boundary_tags(), || Dirichlet(exact));
+        let mut av = ArtificialViscosity::new(&space, LinearAdvection::new([1.0]), MeanState, scheme, bcs).unwrap();
+        let f = av.fields(&space, &u, 0.0).unwrap();
+        let mut du = vec![[0.0]; u.len()];
+        av.apply(&space, &u, 0.0, &mut du, Accumulate::Overwrite).unwrap();
+        for (i, (x, d)) in space.node_coordinates().iter().zip(&du).enumerate() {
+            let e = i / nn;
+            let slope = (vertex[e + 1] - vertex[e]) / h;
+            let eps = vertex[e] + (x[0] - (0.5 + e as f64 * h)) * slope;
+            assert!((f.viscosity[i] - eps).abs() <= 1e-15, "{scheme}: node {i}: ε {} vs {eps}", f.viscosity[i]);
+            let want = 2.0 * eps + 2.0 * x[0] * slope;
+            assert!((d[0] - want).abs() <= 1e-9 * want.abs(), "{scheme}: node {i}: {} vs {want}", d[0]);
+        }
+    }
+}
+
+/// The vertex maximum in 3-D: continuous across every face of a perturbed
+/// periodic hex mesh.
+#[test]
+fn the_viscosity_is_continuous_in_three_dimensions() {
+    let mut mesh = CartesianMesh::<3>::cube(0.0, 1.0, 4, true).build().unwrap();
+    mesh.perturb(0.2, 3).unwrap();
+    let space = DgSpace::new(&mesh, DgParams { degree: 2, ..Default::default() }).unwrap();
+    let law = euler::<3>();
+    let sensor = PerssonPeraire::new(Density);
+    let av = ArtificialViscosity::new(&space, law, sensor, ViscousScheme::Br1, BoundaryConditions::new()).unwrap();
+    let u = space.project(|x| {
+        let r = ((x[0] - 0.5).powi(2) + (x[1] - 0.5).powi(2) + (x[2] - 0.4).powi(2)).sqrt();
+        state::<3, 5>(if r < 0.3 { 1.2 } else { 0.15 }, [30.0, -20.0, 10.0], 1e5)
+    });
+    let f = av.fields(&space, &u, 0.0).unwrap();
+    let top = f.element_viscosity.iter().copied().fold(0.0, f64::max);
+    assert!(top > 0.0 && f.element_viscosity.contains(&0.0));
+    let key = |x: &[f64; 3]| x.map(|c| ((c * 1e9).round() as i64).rem_euclid(1_000_000_000));
+    let mut groups = std::collections::HashMap::<[i64; 3], Vec<f64>>::new();
+    for (x, v) in space.node_coordinates().iter().zip(&f.viscosity) {
+        groups.entry(key(x)).or_default().push(*v);
+    }
+    assert!(groups.values().filter(|g| g.len() == 8).count() > 10, "vertices shared by eight elements");
+    for g in groups.values() {
+        let (lo, hi) = g.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
+        assert!(hi - lo <= 1e-13 * top, "a jump of {} in {g:?}", hi - lo);
+    }
+}
+
+/// A sensor that returns a viscosity outside [0, inf) is an error naming the element.
+#[test]
+fn a_sensor_giving_a_bad_viscosity_is_an_error() {
+    #[derive(Clone, Copy, Debug)]
+    struct Bad(f64);
+    impl ViscositySensor<1, 1, LinearAdvection<1>> for Bad {
+        fn element_viscosity<N: LineLength>(
+            &self,
+            _: &LinearAdvection<1>,
+            _: &DgOperators,
+            _: N,
+            _: &[[f64; 1]],
+            _: f64,
+        ) -> Result<ElementViscosity, (usize, String)> {
+            Ok(ElementViscosity { sensor: 0.0, viscosity: self.0 })
+        }
+        fn name(&self) -> &'static str {
+            "bad"
+        }
+    }
+    let mesh = CartesianMesh::<1>::cube(0.0, 1.0, 4, true).build().unwrap();
+    let space = DgSpace::new(&mesh, DgParams { degree: 2, ..Default::default() }).unwrap();
+    let u = space.project(|x| [x[0]]);
+    for v in [f64::NAN, -1.0, f64::INFINITY] {
+        let law = LinearAdvection::new([1.0]);
+        let mut av =
+            ArtificialViscosity::new(&space, law, Bad(v), ViscousScheme::Br1, BoundaryConditions::new()).unwrap();
+        let mut du = vec![[0.0]; u.len()];
+        match av.apply(&space, &u, 0.0, &mut du, Accumulate::Overwrite).unwrap_err() {
+            DgError::InvalidState { element, reason, .. } => {
+                assert_eq!(element, 0);
+                assert!(reason.contains("sensor `bad`"), "{reason}");
+            }
+            other => panic!("{other}"),
+        }
+        assert!(av.max_dt(&space, &u, 0.0, 1.0).is_err());
     }
 }
 
@@ -290,7 +430,7 @@ fn bad_settings_and_states_are_errors() {
     .err()
     .unwrap();
     assert_eq!(field(err), "degree");
-    // A negative density is named with its element and node.
+    // A NaN density is named with its element and node.
     let space = DgSpace::new(&mesh, DgParams { degree: 2, ..Default::default() }).unwrap();
     let mut av = av2(&space, PerssonPeraire::new(Density));
     let mut u = space.project(bubble);

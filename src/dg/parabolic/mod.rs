@@ -263,7 +263,8 @@ impl<const D: usize, const NV: usize, L: DiffusiveLaw<D, NV>> SpatialOperator<D,
     }
 
     /// $\Delta t_v$ of [`DgSpace::diffusive_dt`] with the law's
-    /// [`DiffusiveLaw::diffusivity`] and the Courant number
+    /// [`DiffusiveLaw::diffusivity`] (times the node factor where one is set)
+    /// and the Courant number
     /// $\text{cfl}\cdot\alpha_v(N)$ ([`viscous_step_factor`], FLEXI's factor for
     /// RK3; `cfl` is FLEXI's DFL scale), times [`LDG_STEP_FACTOR`] for LDG.
     fn max_dt(&self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64, cfl: f64) -> Result<f64, DgError> {

@@ -13,7 +13,8 @@
 //!   = \frac{\langle\phi - \hat\phi, \phi - \hat\phi\rangle}{\langle\phi, \phi\rangle},
 //! \qquad s_e = \log_{10} S_e,$$
 //! where $\hat\phi$ drops the modes whose largest index is $N$ (the
-//! tensor-product reading of "truncated to degree $N - 1$"), and
+//! tensor-product reading of "truncated to degree $N - 1$"; the inner
+//! products are those of the reference element), and
 //! $$\varepsilon_e = \min\Big(\varepsilon_{\max},\;
 //!   r(s_e)\,c_\varepsilon\,\lambda_e\,\frac{h_e}{N}\Big),\qquad
 //! r(s) = \begin{cases} 0 & s < s_0 - \kappa\\
@@ -54,7 +55,14 @@
 //!
 //! The sensor sees the state the operator is applied to (every Runge–Kutta
 //! stage), and [`SpatialOperator::max_dt`] evaluates it afresh: the step
-//! limit is that of the state it is asked about.
+//! limit is that of the state it is asked about. Beside a physical viscous
+//! operator the diffusivities add, but a semidiscretization takes the
+//! smaller of the two limits, which is up to twice too long where both are
+//! of the same size: give such a run a Courant margin.
+//!
+//! Vertices are found through faces: a vertex that two elements share
+//! without a face path between them (a pinched, non-manifold corner) does
+//! not get their common maximum.
 
 use super::for_each_tensor_node;
 use super::indicator::{IndicatorVariable, highest_mode_fraction, variable_values, with_scratch};
@@ -369,9 +377,14 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
         let (nn, ops) = (space.nodes_per_element(), space.operators());
         for_each_chunk(space.parallelism, element, 1, |e, out| {
             let ue = &u[e * nn..(e + 1) * nn];
-            out[0] = sensor
+            let v = sensor
                 .element_viscosity(law, ops, n, ue, size[e])
                 .map_err(|(i, reason)| space.state_error(t, e, i, &ue[i.min(nn - 1)], reason))?;
+            if !(v.viscosity >= 0.0 && v.viscosity.is_finite()) {
+                let reason = format!("sensor `{}` gave the viscosity {:e} (m^2/s)", sensor.name(), v.viscosity);
+                return Err(space.state_error(t, e, 0, &ue[0], reason));
+            }
+            out[0] = v;
             Ok(())
         })
     }
@@ -450,6 +463,9 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
             corner: vec![0.0; ne << D],
             node: vec![0.0; space.n_nodes()],
         };
+        let mut inner = inner;
+        // Full length from the start: `apply` swaps it with the field's nodes.
+        *inner.node_scale_mut() = vec![0.0; space.n_nodes()];
         Ok(Self { law, sensor, inner, size, links, field: Mutex::new(field), active: false })
     }
 
@@ -481,6 +497,10 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
     fn evaluate(&self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64, field: &mut Field) -> Result<bool, DgError> {
         let Field { element, corner, node } = field;
         let nn = space.nodes_per_element();
+        if element.len() != self.size.len() || node.len() != u.len() {
+            // Only after a panic inside an earlier evaluation left the buffers out.
+            return Err(DgError::SizeMismatch { what: "viscosity buffers", expected: u.len(), got: node.len() });
+        }
         let (law, sensor, size, ops) = (&self.law, &self.sensor, &self.size[..], space.operators());
         dispatch(ops.n(), Sense { law, sensor, space, u, t, size, element })?;
         if element.iter().all(|v| v.viscosity == 0.0) {
@@ -497,9 +517,11 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
             let mut changed = false;
             for &[a, b] in &self.links {
                 let (a, b) = (a as usize, b as usize);
-                if corner[a] != corner[b] {
-                    let m = corner[a].max(corner[b]);
-                    (corner[a], corner[b]) = (m, m);
+                if corner[a] < corner[b] {
+                    corner[a] = corner[b];
+                    changed = true;
+                } else if corner[b] < corner[a] {
+                    corner[b] = corner[a];
                     changed = true;
                 }
             }
@@ -511,17 +533,18 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
         for_each_chunk(space.parallelism, node, nn, |e, out| {
             let ce = &corner[e * corners..(e + 1) * corners];
             for_each_tensor_node::<D>(n, |m, idx| {
-                out[m] = (0..corners)
-                    .map(|c| {
-                        let w: f64 = (0..D)
-                            .map(|d| {
-                                let x = xi[idx[d]];
-                                if (c >> d) & 1 == 1 { 0.5 * (1.0 + x) } else { 0.5 * (1.0 - x) }
-                            })
-                            .product();
-                        w * ce[c]
-                    })
-                    .sum();
+                // Nested linear interpolation, one direction at a time: exact
+                // where the corners are equal and never outside their range.
+                let mut v = [0.0; 8];
+                v[..corners].copy_from_slice(ce);
+                for d in 0..D {
+                    let w = 0.5 * (1.0 + xi[idx[d]]);
+                    let step = 1 << d;
+                    for c in (0..corners).step_by(2 * step) {
+                        v[c] += w * (v[c + step] - v[c]);
+                    }
+                }
+                out[m] = v[0];
             });
             Ok(())
         })?;
@@ -545,23 +568,24 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
     ) -> Result<(), DgError> {
         self.inner.check(space, u.len())?;
         space.check_len("du", du.len())?;
+        self.active = false;
         // The buffers leave the lock while `evaluate` borrows `self` (moving
-        // the vectors allocates nothing).
+        // and swapping the vectors allocates nothing).
         let mut field = std::mem::take(self.field.get_mut().unwrap_or_else(PoisonError::into_inner));
         let result = self.evaluate(space, u, t, &mut field);
         if let Ok(true) = result {
-            self.inner.node_scale_mut().clone_from(&field.node);
+            std::mem::swap(self.inner.node_scale_mut(), &mut field.node);
         }
         *self.field.get_mut().unwrap_or_else(PoisonError::into_inner) = field;
-        self.active = false;
-        self.active = result?;
-        if !self.active {
+        if !result? {
             if mode == Accumulate::Overwrite {
                 du.iter_mut().for_each(|d| *d = [0.0; NV]);
             }
             return Ok(());
         }
-        self.inner.apply(space, u, t, du, mode)
+        self.inner.apply(space, u, t, du, mode)?;
+        self.active = true;
+        Ok(())
     }
 
     /// The diffusive limit of [`DgSpace::diffusive_dt`] with the nodal

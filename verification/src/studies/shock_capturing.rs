@@ -341,7 +341,7 @@ fn shock_capturing(quick: bool) -> Result<StudyOutput, String> {
         }
     }
     // Becker's viscous shock with the artificial viscosity: small against the physical one once resolved.
-    let becker_cells: &[usize] = if quick { &[4, 8] } else { &[2, 4, 8, 16, 32] };
+    let becker_cells: &[usize] = if quick { &[4, 8] } else { &[2, 4, 6, 8, 16, 32, 64] };
     let _ = writeln!(
         md,
         "\n## Becker's viscous shock with the artificial viscosity (N = 3)\n\nThe `ns-exact` case (μ = 0.16875, \
@@ -393,7 +393,7 @@ does not claim positivity: the viscous face fluxes change the element means outs
 mean-positivity condition, Courant number 1/N in `max_dt` units, is proven for the Lax–Friedrichs flux in the nodal \
 wave speeds (HLL-type fluxes need 1/(2N) in their bounding speeds). The exact solution is imposed at both ends (Dirichlet). Errors are L1 norms by the LGL quadrature of the nodal errors at the final time, \
 by degrees of freedom (elements × (N + 1)); overshoot is the largest nodal density outside the exact range, relative \
-to that range; min ρ and min p are over every step; `flagged` counts the elements with α > 0 at the final time. \
+to that range; min ρ and min p are over every step; `flagged` counts the elements with α > 0 (ε > 0 for `av`, `av-zs`) at the final time. \
 A limited scheme whose stage goes bad (wave speeds outgrowing the step's) retries the step at half the step, \
 at most 10 times (`retries`). Requirements: every run of a scheme that claims positivity (`-zs`) finishes; \
 `blend-zs`, `av` and `av-zs` reach L1 density order ≥ 0.5 over the finest three resolutions where they finish; the other schemes are reported (the plain schemes are expected to fail on the strong cases: \
