@@ -123,6 +123,52 @@ pub fn steel_4340() -> MetalCard {
     }
 }
 
+/// 42CrMo4 steel of DynELA's code-to-code Taylor benchmark
+/// (`../shared/reference/physics-models.md` §6.7 \[V\]: P. Pantalé,
+/// DynELA v3.0 `Documentation/ImpactSamples.tex` and
+/// `Samples/Taylor/Taylor-Axi/Taylor.py`).
+///
+/// - JC strength A = 806 MPa, B = 614 MPa, C = 0.0089, n = 0.168, m = 1.1,
+///   reference strain rate 1 /s, T_r = 20 °C, T_m = 1540 °C, no damage \[V\];
+/// - elastic E = 206.9 GPa (the sample script has 206 GPa), ν = 0.3 \[V\], so
+///   G = E/(2(1 + ν)) = 79.58 GPa and K = E/(3(1 − 2ν)) = 172.4 GPa;
+/// - ρ0 = 7830 kg/m³, c_p = 460 J/(kg K), Taylor–Quinney 0.9 \[V\];
+/// - DynELA's pressure is hypoelastic, $\dot p = -K\,\mathrm{tr}\,\mathbf D$,
+///   with no thermal part. Here it is the Mie–Grüneisen form with s = 0 and
+///   Γ0 = 0, $p = K(1 - \rho_0/\rho)$ in compression and $K(\rho/\rho_0 - 1)$
+///   in tension, $c_0 = \sqrt{K/\rho_0}$ = 4692.5 m/s: the same to first
+///   order in the volumetric strain; at the 3 % of the initial impact shock
+///   (about 5 GPa) the two pressures differ by 1.6 %, later by less.
+pub fn steel_42crmo4() -> MetalCard {
+    let (e, nu, rho0) = (206.9 * GPA, 0.3, 7830.0);
+    let bulk = e / (3.0 * (1.0 - 2.0 * nu));
+    MetalCard {
+        eos: MieGruneisen {
+            name: "42CrMo4 steel".into(),
+            rho0,
+            c0: (bulk / rho0).sqrt(),
+            s: 0.0,
+            gamma0: 0.0,
+            cv: 460.0,
+            t0: 293.15,
+        },
+        strength: JohnsonCook {
+            name: "42CrMo4 steel".into(),
+            shear_modulus: e / (2.0 * (1.0 + nu)),
+            a: 806.0 * MPA,
+            b: 614.0 * MPA,
+            n: 0.168,
+            c: 0.0089,
+            m: 1.1,
+            t_ref: 293.15,
+            t_melt: 1813.15,
+            rate_ref: 1.0,
+            damage: None,
+        },
+        thermal: ThermalProperties { cp: 460.0, taylor_quinney: CHI },
+    }
+}
+
 fn ceramic(name: &str, rho0: f64, k: [f64; 3], jh: JohnsonHolmquist2, cp: f64) -> CeramicCard {
     CeramicCard {
         eos: Jh2Polynomial { name: name.into(), rho0, k1: k[0], k2: k[1], k3: k[2] },
@@ -268,13 +314,15 @@ impl From<Card> for super::Material {
 }
 
 /// The names [`card`] knows: the five materials of the aerosol-deposition
-/// study and the JH-2 example ceramic.
-pub const CARD_NAMES: [&str; 6] =
-    ["copper", "steel-4340", "alumina", "silicon-carbide", "aluminium-nitride", "jh2-example-ceramic"];
+/// study, the JH-2 example ceramic and the 42CrMo4 steel of the Taylor
+/// code-to-code test.
+pub const CARD_NAMES: [&str; 7] =
+    ["copper", "steel-4340", "alumina", "silicon-carbide", "aluminium-nitride", "jh2-example-ceramic", "steel-42crmo4"];
 
 /// The card called `name` (one of [`CARD_NAMES`]: `copper` = [`ofhc_copper`],
 /// `steel-4340` = [`steel_4340`], `alumina` = [`alumina_ad995`],
-/// `silicon-carbide`, `aluminium-nitride`, `jh2-example-ceramic`); any other
+/// `silicon-carbide`, `aluminium-nitride`, `jh2-example-ceramic`,
+/// `steel-42crmo4` = [`steel_42crmo4`]); any other
 /// name is an error listing the known ones.
 pub fn card(name: &str) -> Result<Card, super::MaterialError> {
     Ok(match name {
@@ -284,6 +332,7 @@ pub fn card(name: &str) -> Result<Card, super::MaterialError> {
         "silicon-carbide" => Card::Ceramic(silicon_carbide()),
         "aluminium-nitride" => Card::Ceramic(aluminium_nitride()),
         "jh2-example-ceramic" => Card::Ceramic(jh2_example_ceramic()),
+        "steel-42crmo4" => Card::Metal(steel_42crmo4()),
         other => {
             return Err(super::MaterialError::InvalidParameter {
                 material: other.into(),

@@ -5,12 +5,12 @@
 use kinspray::hydro::{
     BoxBoundaries, BoxBoundary, CellFill, Geometry, Hydro, HydroError, HydroGrid, HydroParams, Phase,
 };
-use kinspray::materials::cards::{alumina_ad995, ofhc_copper};
+use kinspray::materials::cards::{alumina_ad995, ofhc_copper, steel_42crmo4};
 use kinspray::materials::{AnyStrength, Material};
 use kinspray::verify::least_squares_order;
 use kinspray_verification::drivers::impact::{
-    COPPER_SPALL, PistonMeasures, TAYLOR_LENGTH, piston, piston_axisymmetric, piston_exact, piston_material,
-    piston_measures, spall, spall_plane, taylor_run,
+    COPPER_SPALL, DYNELA_42CRMO4, PistonMeasures, TAYLOR_LENGTH, TaylorRod, piston, piston_axisymmetric, piston_exact,
+    piston_material, piston_measures, spall, spall_plane, taylor_run,
 };
 
 fn relative(a: f64, b: f64) -> f64 {
@@ -212,12 +212,26 @@ fn taylor_anvil_copper_at_190_m_s_shortens_near_the_experiment_and_conserves_ene
     // radius this run gives 0.664 (+4.0 %), at 20 cells 0.669 (+4.8 %,
     // docs/verification/impact.md): the 3 % is not met. This test
     // guards the result at the coarse resolution within 5 % and the energy.
-    let (m, de, h) = taylor_run(&ofhc_copper(), TAYLOR_LENGTH, 190.0, 10).unwrap();
+    let (m, de, h) = taylor_run(&ofhc_copper(), TaylorRod::johnson_cook(TAYLOR_LENGTH, 190.0), 10).unwrap();
     eprintln!("Taylor Cu 190 m/s, 10 cells/radius: {m:?}, energy error {de:.1e}, steps {}", h.stats().steps);
     assert!(relative(m.lf_over_l0, 0.638) < 0.05, "Lf/L0 = {:.4}", m.lf_over_l0);
     assert!(m.df_over_d0 > 1.3, "the impact face bulges: Df/D0 = {:.3}", m.df_over_d0);
     assert!(de.abs() < 1e-12, "energy error {de:e}");
     assert!(h.stats().void_closure_energy.abs() < 1e-3 * h.initial_totals().energy());
+}
+
+/// The 42CrMo4 code-to-code Taylor test (DynELA and Abaqus, §6.7): the same
+/// Johnson–Cook law in a Lagrangian code gives Lf = 26.52 mm. At 10 cells
+/// per radius this run gives 25.94 mm (−2.2 %): within the 3 %.
+#[test]
+fn taylor_anvil_42crmo4_is_within_3_percent_of_dynela() {
+    let rod = TaylorRod::dynela();
+    let (m, de, h) = taylor_run(&steel_42crmo4(), rod, 10).unwrap();
+    let lf = m.lf_over_l0 * rod.length;
+    eprintln!("Taylor 42CrMo4, 10 cells/radius: Lf = {:.3} mm, {m:?}, steps {}", lf * 1e3, h.stats().steps);
+    assert!(relative(lf, DYNELA_42CRMO4.0) < 0.03, "Lf = {:.3} mm against {:.2}", lf * 1e3, DYNELA_42CRMO4.0 * 1e3);
+    assert!(m.max_plastic_strain > 1.0 && m.max_plastic_strain < 3.0, "{m:?}");
+    assert!(de.abs() < 1e-12, "energy error {de:e}");
 }
 
 #[test]

@@ -150,15 +150,49 @@ pub fn piston_measures<const D: usize>(h: &Hydro<D>, exact: &ElasticPlasticPisto
 pub const TAYLOR_LENGTH: f64 = 25.4e-3;
 /// Rod diameter $D_0$ (m) of the Johnson & Cook (1983) Taylor tests (§6.6).
 pub const TAYLOR_DIAMETER: f64 = 7.62e-3;
+/// The time the Johnson & Cook rods are measured at (s): they have stopped
+/// deforming by then (the length changes by less than 0.5 % after 70 µs).
+pub const TAYLOR_TIME: f64 = 100e-6;
+
+/// A Taylor test: the rod and the time it is measured at.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TaylorRod {
+    /// Length $L_0$ (m).
+    pub length: f64,
+    /// Diameter $D_0$ (m).
+    pub diameter: f64,
+    /// Impact velocity (m/s).
+    pub velocity: f64,
+    /// Simulated time at which the rod is measured (s).
+    pub time: f64,
+}
+
+impl TaylorRod {
+    /// A rod of the Johnson & Cook (1983) tests: diameter
+    /// [`TAYLOR_DIAMETER`], measured at [`TAYLOR_TIME`].
+    pub fn johnson_cook(length: f64, velocity: f64) -> Self {
+        Self { length, diameter: TAYLOR_DIAMETER, velocity, time: TAYLOR_TIME }
+    }
+
+    /// The 42CrMo4 rod of DynELA's code-to-code test (§6.7): 32.4 mm long,
+    /// 6.4 mm across, at 287 m/s, measured at 80 µs.
+    pub fn dynela() -> Self {
+        Self { length: 32.4e-3, diameter: 6.4e-3, velocity: 287.0, time: 80e-6 }
+    }
+}
+
+/// DynELA's results for [`TaylorRod::dynela`] (§6.7): final length (m),
+/// final impact-face diameter (m), largest plastic strain.
+pub const DYNELA_42CRMO4: (f64, f64, f64) = (26.52e-3, 11.15e-3, 1.78);
 
 /// A Taylor anvil in r–z: a rod of `card` (Johnson–Cook strength without
-/// damage, as the 1983 comparison; Mie–Grüneisen EOS) of length `length`
-/// and diameter [`TAYLOR_DIAMETER`] at `velocity` (m/s) onto a rigid,
-/// frictionless wall (reflecting) at z = 0, in void; `cells_per_radius`
-/// cells across the rod's radius, the box 2.8 radii wide and 1.05 lengths
-/// high, default parameters. Returns the run at t = 0 (see [`taylor_run`]).
-pub fn taylor(card: &MetalCard, length: f64, velocity: f64, cells_per_radius: usize) -> Result<Hydro<2>, Error> {
-    let r0 = TAYLOR_DIAMETER / 2.0;
+/// damage, as the 1983 comparison; its EOS) with the size and speed of
+/// `rod` onto a rigid, frictionless wall (reflecting) at z = 0, in void;
+/// `cells_per_radius` cells across the rod's radius, the box 2.8 radii wide
+/// and 1.05 lengths high, default parameters. Returns the run at t = 0 (see
+/// [`taylor_run`]).
+pub fn taylor(card: &MetalCard, rod: TaylorRod, cells_per_radius: usize) -> Result<Hydro<2>, Error> {
+    let (r0, length) = (rod.diameter / 2.0, rod.length);
     let h = r0 / cells_per_radius as f64;
     let (nr, nz) = ((2.8 * cells_per_radius as f64).round() as usize, (1.05 * length / h).ceil() as usize);
     let grid = HydroGrid::<2>::new([0.0; 2], [nr as f64 * h, nz as f64 * h], [nr, nz], Geometry::Axisymmetric)?;
@@ -172,7 +206,8 @@ pub fn taylor(card: &MetalCard, length: f64, velocity: f64, cells_per_radius: us
     let inside = |x: [f64; 2]| x[0] < r0 && x[1] < length;
     hydro.fill_sampled(4, |x| if inside(x) { (0, rho0, 0.0) } else { (1, 0.0, 0.0) })?;
     let eps = 1e-9 * h;
-    hydro.set_velocity(|x| if x[0] <= r0 + eps && x[1] <= length + eps { [0.0, -velocity] } else { [0.0; 2] })?;
+    let v = rod.velocity;
+    hydro.set_velocity(|x| if x[0] <= r0 + eps && x[1] <= length + eps { [0.0, -v] } else { [0.0; 2] })?;
     Ok(hydro)
 }
 
@@ -191,8 +226,8 @@ pub struct TaylorMeasures {
 
 /// The rod's length (the metal fraction summed up the axis column), its
 /// impact-face diameter (twice the fraction summed along the bottom row)
-/// and the largest plastic strain.
-pub fn taylor_measures(h: &Hydro<2>, l0: f64) -> TaylorMeasures {
+/// and the largest plastic strain, relative to `rod`'s size.
+pub fn taylor_measures(h: &Hydro<2>, rod: TaylorRod) -> TaylorMeasures {
     let [nr, nz] = h.grid().cells();
     let [hr, hz] = h.grid().spacing();
     let f = |i: usize, j: usize| h.volume_fraction(0, j * nr + i);
@@ -200,31 +235,26 @@ pub fn taylor_measures(h: &Hydro<2>, l0: f64) -> TaylorMeasures {
     let radius: f64 = (0..nr).map(|i| f(i, 0) * hr).sum();
     let eps = h.material(0).plastic_strain.iter().copied().fold(0.0, f64::max);
     TaylorMeasures {
-        lf_over_l0: length / l0,
-        df_over_d0: 2.0 * radius / TAYLOR_DIAMETER,
+        lf_over_l0: length / rod.length,
+        df_over_d0: 2.0 * radius / rod.diameter,
         max_plastic_strain: eps,
         time: h.time(),
     }
 }
 
-/// The time a Taylor run is measured at (s): the rods of §6.6 have stopped
-/// deforming by then (the length changes by less than 0.5 % after 70 µs).
-pub const TAYLOR_TIME: f64 = 100e-6;
-
-/// A Taylor anvil of `card` (rod length `length`, at `velocity`) on
-/// `cells_per_radius`, run to [`TAYLOR_TIME`]; the measures and the
-/// relative total-energy error (the void-closure energy counted).
+/// A Taylor anvil of `card` and `rod` on `cells_per_radius`, run to
+/// `rod.time`; the measures and the relative total-energy error (the
+/// void-closure energy counted).
 pub fn taylor_run(
     card: &MetalCard,
-    length: f64,
-    velocity: f64,
+    rod: TaylorRod,
     cells_per_radius: usize,
 ) -> Result<(TaylorMeasures, f64, Hydro<2>), Error> {
-    let mut h = taylor(card, length, velocity, cells_per_radius)?;
-    h.run_to(TAYLOR_TIME)?;
+    let mut h = taylor(card, rod, cells_per_radius)?;
+    h.run_to(rod.time)?;
     let (t0, t) = (h.initial_totals(), h.totals());
     let de = (t.energy() - t0.energy() + h.stats().energy_fix_withheld - h.stats().void_closure_energy) / t0.energy();
-    Ok((taylor_measures(&h, length), de, h))
+    Ok((taylor_measures(&h, rod), de, h))
 }
 
 /// The spall limit of copper (Pa): pyKO test 9's `pfrac`

@@ -5,12 +5,12 @@
 
 use super::particle_impacts;
 use crate::drivers::impact::{
-    COPPER_SPALL, PISTON_TIME, PistonMeasures, SPALL_TIME, TAYLOR_DIAMETER, TAYLOR_LENGTH, TAYLOR_TIME, piston,
-    piston_exact, piston_measures, spall, spall_plane, taylor_run,
+    COPPER_SPALL, DYNELA_42CRMO4, PISTON_TIME, PistonMeasures, SPALL_TIME, TAYLOR_LENGTH, TAYLOR_TIME, TaylorRod,
+    piston, piston_exact, piston_measures, spall, spall_plane, taylor_run,
 };
 use crate::study::{Study, StudyOutput, Tier};
 use kinspray::hydro::HydroParams;
-use kinspray::materials::cards::{ofhc_copper, steel_4340};
+use kinspray::materials::cards::{ofhc_copper, steel_42crmo4, steel_4340};
 use kinspray::verify::ConvergenceResult;
 use serde_json::json;
 use std::fmt::Write;
@@ -144,27 +144,33 @@ fn impact_study(quick: bool) -> Result<StudyOutput, kinspray::Error> {
 }
 
 /// The Taylor anvils of §6.6 at 10 and 20 cells per radius (copper) and 10
-/// (4340; its Mie–Grüneisen constants are [R], unverified).
+/// (4340; its Mie–Grüneisen constants are [R], unverified), and the
+/// 42CrMo4 code-to-code case of §6.7 (DynELA) at 10 and 20.
 fn taylor_table(md: &mut String, rows: &mut Vec<serde_json::Value>) -> Result<(), kinspray::Error> {
     let _ = writeln!(
         md,
-        "\n## Taylor anvils (r–z, at {:.0} µs)\n\n| material | v (m/s) | L0 (mm) | cells / radius | Lf/L0 | experiment | error | Df/D0 | experiment | max ε_p | energy error | steps | wall (s) |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "\n## Taylor anvils (r–z; Johnson & Cook 1983 at {:.0} µs against the experiment, 42CrMo4 at 80 µs against DynELA)\n\n| material | v (m/s) | L0 (mm) | cells / radius | Lf/L0 | reference | error | Df/D0 | reference | max ε_p | energy error | steps | wall (s) |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
         TAYLOR_TIME * 1e6
     );
+    let jc = TaylorRod::johnson_cook;
+    let (lf, df, _) = DYNELA_42CRMO4;
+    let dynela = TaylorRod::dynela();
     let cases = [
-        ("OFHC copper", ofhc_copper(), 130.0, TAYLOR_LENGTH, 0.770, 9.91e-3, &[10, 20][..]),
-        ("OFHC copper", ofhc_copper(), 146.0, TAYLOR_LENGTH, 0.736, 10.67e-3, &[10, 20][..]),
-        ("OFHC copper", ofhc_copper(), 190.0, TAYLOR_LENGTH, 0.638, 13.56e-3, &[10, 20][..]),
-        ("4340 steel", steel_4340(), 208.0, 25.4e-3, 0.885, 11.1e-3, &[10][..]),
-        ("4340 steel", steel_4340(), 282.0, 12.7e-3, 0.843, 10.4e-3, &[10][..]),
-        ("4340 steel", steel_4340(), 343.0, 8.1e-3, 0.808, 12.0e-3, &[10][..]),
+        ("OFHC copper", ofhc_copper(), jc(TAYLOR_LENGTH, 130.0), 0.770, 9.91e-3, &[10, 20][..]),
+        ("OFHC copper", ofhc_copper(), jc(TAYLOR_LENGTH, 146.0), 0.736, 10.67e-3, &[10, 20][..]),
+        ("OFHC copper", ofhc_copper(), jc(TAYLOR_LENGTH, 190.0), 0.638, 13.56e-3, &[10, 20][..]),
+        ("4340 steel", steel_4340(), jc(25.4e-3, 208.0), 0.885, 11.1e-3, &[10][..]),
+        ("4340 steel", steel_4340(), jc(12.7e-3, 282.0), 0.843, 10.4e-3, &[10][..]),
+        ("4340 steel", steel_4340(), jc(8.1e-3, 343.0), 0.808, 12.0e-3, &[10][..]),
+        ("42CrMo4 steel (DynELA)", steel_42crmo4(), dynela, lf / dynela.length, df, &[10, 20][..]),
     ];
-    for (name, card, v, l0, lf_ref, df_ref, resolutions) in cases {
+    for (name, card, rod, lf_ref, df_ref, resolutions) in cases {
         for &cpr in resolutions {
             let start = std::time::Instant::now();
-            let (m, de, h) = taylor_run(&card, l0, v, cpr)?;
+            let (m, de, h) = taylor_run(&card, rod, cpr)?;
             let wall = start.elapsed().as_secs_f64();
-            let df_over_d0_ref = df_ref / TAYLOR_DIAMETER;
+            let df_over_d0_ref = df_ref / rod.diameter;
+            let (v, l0) = (rod.velocity, rod.length);
             rows.push(json!({"kind": "taylor", "material": name, "velocity": v, "l0": l0, "lf_over_l0": m.lf_over_l0, "df_over_d0": m.df_over_d0, "reference_lf_over_l0": lf_ref, "reference_df_over_d0": df_over_d0_ref, "cells": cpr, "max_plastic_strain": m.max_plastic_strain, "energy_error": de, "wall_time": wall}));
             let _ = writeln!(
                 md,
@@ -180,6 +186,11 @@ fn taylor_table(md: &mut String, rows: &mut Vec<serde_json::Value>) -> Result<()
             );
         }
     }
+    let _ = writeln!(
+        md,
+        "\nDynELA's 42CrMo4 rod (5 × 50 axisymmetric elements, Lagrangian) ends with ε_p = {:.2} at the impact face; Abaqus gives Lf = 26.56 mm, Df = 11.16 mm, ε_p = 1.81 (§6.7).",
+        DYNELA_42CRMO4.2
+    );
     Ok(())
 }
 
