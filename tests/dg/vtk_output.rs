@@ -320,3 +320,35 @@ fn blending_factor_is_an_output_field() {
     // The jump at x = 0.4 lies in the second column of elements: flagged at alpha_max, the rest at most half.
     assert!(values.contains(&0.5) && values.contains(&0.0), "{values:?}");
 }
+
+/// The artificial viscosity and its sensor go out as node fields and read
+/// back; the viscosity is positive near the jump and zero far from it.
+#[test]
+fn artificial_viscosity_is_an_output_field() {
+    use kinspray::dg::ViscousScheme;
+    use kinspray::dg::shock_capturing::{ArtificialViscosity, Density, PerssonPeraire};
+    let law = Euler::<2>::new(IdealGas::AIR);
+    let m = CartesianMesh::<2>::new([0.0, 0.0], [1.0, 1.0], [6, 6], [true, true]).build().unwrap();
+    let params = DgParams { degree: 3, ..Default::default() };
+    let dg = Dg::new(&m, law, Hllc::default(), WeakForm, BoundaryConditions::<2, 4>::new(), params).unwrap();
+    let sensor = PerssonPeraire::new(Density);
+    let av = ArtificialViscosity::new(dg.space(), law, sensor, ViscousScheme::Br1, BoundaryConditions::new()).unwrap();
+    let (hi, lo) = (
+        law.conservative(&Primitive { density: 1.0, velocity: [0.0, 0.0], pressure: 1e5 }),
+        law.conservative(&Primitive { density: 0.125, velocity: [0.0, 0.0], pressure: 1e4 }),
+    );
+    let u = dg.project(|x| if x[0] < 0.4 { hi } else { lo });
+    let f = av.fields(dg.space(), &u, 0.0).unwrap();
+    let path = scratch("artificial_viscosity.vtu");
+    let fields = [
+        PointField { name: "artificial viscosity", components: 1, values: &f.viscosity },
+        PointField { name: "viscosity sensor", components: 1, values: &f.sensor },
+    ];
+    dg.write_vtu(&path, &u, &fields).unwrap();
+    let g = read(&path);
+    for field in &fields {
+        let (_, values) = g.point.iter().find(|(n, _)| n == field.name).expect("field written");
+        assert_eq!(values, &field.values.to_vec(), "{}", field.name);
+    }
+    assert!(f.viscosity.iter().any(|&v| v > 0.0) && f.viscosity.contains(&0.0));
+}
