@@ -109,6 +109,13 @@ fn the_sensor_is_the_highest_mode_share_and_the_viscosity_its_ramp() {
     let got = pp.element_viscosity(&law, &ops, Dynamic(4), &linear, h).unwrap();
     assert_eq!(got.viscosity, 0.0);
     assert!(got.sensor < -12.0, "{got:?}");
+    // Bad element size or too few states: errors, not numbers.
+    for bad in [0.0, -h, f64::NAN, f64::INFINITY] {
+        let (node, reason) = pp.element_viscosity(&law, &ops, Dynamic(4), &u, bad).unwrap_err();
+        assert!(node == 0 && reason.contains("element size"), "{reason}");
+    }
+    assert!(pp.element_viscosity(&law, &ops, Dynamic(4), &u[..3], h).unwrap_err().1.contains("3 states"));
+    assert!(pp.element_viscosity(&law, &ops, Dynamic(4), &[] as &[[f64; 3]], h).is_err());
     let uniform = vec![state::<1, 3>(1.0, [0.0], 1e5); 4];
     assert_eq!(
         pp.element_viscosity(&law, &ops, Dynamic(4), &uniform, h).unwrap(),

@@ -130,7 +130,7 @@ pub const SENSOR_FLOOR: f64 = -30.0;
 pub trait ViscositySensor<const D: usize, const NV: usize, L: ConservationLaw<D, NV>>: Clone + Send + Sync {
     /// $\varepsilon_e$ and the sensor value of an element with node states
     /// `u` (tensor order, degree `ops.degree()` ≥ 1, `n` = `ops.n()` nodes
-    /// per direction as a [`LineLength`]) and length `size` (m);
+    /// per direction as a [`LineLength`]) and length `size` (m, positive);
     /// an error names the node (an index into `u`) and what is wrong.
     fn element_viscosity<N: LineLength>(
         &self,
@@ -300,6 +300,9 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, I: IndicatorVar
         let Some(u) = u.get(..nn) else {
             return Err((0, format!("{} states for an element of {nn} nodes", u.len())));
         };
+        if !(size > 0.0 && size.is_finite()) {
+            return Err((0, format!("element size {size:e} m must be in (0, inf)")));
+        }
         let fraction = with_scratch(nn, |modes| {
             variable_values(&self.variable, law, u, modes, "viscosity sensor")?;
             Ok(highest_mode_fraction::<D, N>(ops, n, modes))
