@@ -186,27 +186,18 @@ fn shock_capturing_does_not_allocate() {
             }
         });
         assert!(ok(n), "{par:?}: blending allocated {n} times in {CALLS} RHS evaluations");
-        // Artificial viscosity (sensor, vertex maximum, second-order term) and its step limit.
+        // Artificial viscosity (sensor, vertex maximum, second-order term) and its step limit,
+        // with the modal sensor and with the interface residual (on a state with face jumps).
         {
-            use kinspray::dg::ViscousScheme;
-            use kinspray::dg::shock_capturing::{ArtificialViscosity, Density, PerssonPeraire};
-            let space = dg.space().clone();
-            let bcs = BoundaryConditions::new().with_all(mesh.boundary_tags(), || Extrapolation);
-            let av =
-                ArtificialViscosity::new(&space, law, PerssonPeraire::new(Density), ViscousScheme::Br1, bcs).unwrap();
-            let top = av.fields(&space, &u, 0.0).unwrap().viscosity.iter().copied().fold(0.0, f64::max);
-            assert!(top > 0.0, "the jump must get viscosity, or the term is not measured");
-            let bcs = BoundaryConditions::new().with_all(mesh.boundary_tags(), || Extrapolation);
-            let hyp = kinspray::dg::HyperbolicOperator::new(&space, law, Hllc::default(), WeakForm, bcs).unwrap();
-            let mut semi = kinspray::dg::Semidiscretization::from_operator(space, hyp).with_operator(av);
-            semi.rhs(&u, 0.0, &mut du).unwrap();
-            let n = count(|| {
-                for _ in 0..CALLS {
-                    semi.rhs(&u, 0.0, &mut du).unwrap();
-                    semi.max_dt(&u, 0.0, 1.0).unwrap();
-                }
-            });
+            use kinspray::dg::shock_capturing::{Density, HartmannResidual, PerssonPeraire};
+            let n = viscosity_allocations(dg.space(), &mesh, law, PerssonPeraire::new(Density), &u, CALLS);
             assert!(ok(n), "{par:?}: artificial viscosity allocated {n} times in {CALLS} RHS evaluations");
+            let mut jumps = u.clone();
+            jumps[..64].iter_mut().for_each(|s| *s = s.map(|v| 1.05 * v));
+            let c = 374.0;
+            let hartmann = HartmannResidual::new(1.0, [1.0, c, c, c, c * c]).unwrap();
+            let n = viscosity_allocations(dg.space(), &mesh, law, hartmann, &jumps, CALLS);
+            assert!(ok(n), "{par:?}: Hartmann's viscosity allocated {n} times in {CALLS} RHS evaluations");
         }
         // The limiter on data it must limit (one negative-pressure node per element).
         for e in u.chunks_mut(64) {
@@ -225,4 +216,39 @@ fn shock_capturing_does_not_allocate() {
         assert!(ok(n), "{par:?}: the limiter allocated {n} times in {CALLS} calls");
         assert!(limiter.monitor().bounds().limited_elements > 0);
     }
+}
+
+/// Allocations of `calls` right-hand sides and step limits of the weak form
+/// with the artificial viscosity of `sensor` at the state `u` (which must
+/// get some viscosity).
+fn viscosity_allocations<S>(
+    space: &kinspray::dg::DgSpace<3>,
+    mesh: &kinspray::mesh::UnstructuredMesh<3>,
+    law: kinspray::equations::Euler<3>,
+    sensor: S,
+    u: &[[f64; 5]],
+    calls: usize,
+) -> usize
+where
+    S: kinspray::dg::shock_capturing::ViscositySensor<3, 5, kinspray::equations::Euler<3>> + 'static,
+{
+    use kinspray::dg::shock_capturing::ArtificialViscosity;
+    use kinspray::dg::{Extrapolation, ViscousScheme};
+    use kinspray::riemann::Hllc;
+    let space = space.clone();
+    let bcs = BoundaryConditions::new().with_all(mesh.boundary_tags(), || Extrapolation);
+    let av = ArtificialViscosity::new(&space, law, sensor, ViscousScheme::Br1, bcs).unwrap();
+    let top = av.fields(&space, u, 0.0).unwrap().viscosity.iter().copied().fold(0.0, f64::max);
+    assert!(top > 0.0, "the state must get viscosity, or the term is not measured");
+    let bcs = BoundaryConditions::new().with_all(mesh.boundary_tags(), || Extrapolation);
+    let hyp = kinspray::dg::HyperbolicOperator::new(&space, law, Hllc::default(), WeakForm, bcs).unwrap();
+    let mut semi = kinspray::dg::Semidiscretization::from_operator(space, hyp).with_operator(av);
+    let mut du = vec![[0.0; 5]; u.len()];
+    semi.rhs(u, 0.0, &mut du).unwrap();
+    count(|| {
+        for _ in 0..calls {
+            semi.rhs(u, 0.0, &mut du).unwrap();
+            semi.max_dt(u, 0.0, 1.0).unwrap();
+        }
+    })
 }

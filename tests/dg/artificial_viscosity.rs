@@ -5,8 +5,8 @@
 use kinspray::basis::vandermonde::orthonormal_legendre;
 use kinspray::dg::kernel::{Dynamic, LineLength};
 use kinspray::dg::shock_capturing::{
-    ArtificialViscosity, Density, DensityTimesPressure, ElementViscosity, FixedViscosity, PerssonPeraire, SENSOR_FLOOR,
-    ViscositySensor,
+    ArtificialViscosity, Density, DensityTimesPressure, ElementData, ElementViscosity, FixedViscosity, PerssonPeraire,
+    SENSOR_FLOOR, ViscositySensor,
 };
 use kinspray::dg::{
     Accumulate, BoundaryConditions, DgError, DgOperators, DgParams, DgSpace, Dirichlet, ParabolicOperator, Parallelism,
@@ -85,14 +85,14 @@ fn the_sensor_is_the_highest_mode_share_and_the_viscosity_its_ramp() {
     let h = 2e-3;
     // Well above the ramp: the full viscosity.
     let u = element(0.1);
-    let got: ElementViscosity = pp.element_viscosity(&law, &ops, Dynamic(4), &u, h).unwrap();
+    let got: ElementViscosity = pp.element_viscosity(&law, &ops, Dynamic(4), &u, &ElementData::of_size(h)).unwrap();
     assert!((got.sensor - (0.01f64 / 1.01).log10()).abs() < 1e-12, "{got:?}");
     let full = speed(&u) * h / 3.0;
     assert!((got.viscosity - full).abs() < 1e-13 * full, "{got:?} vs {full}");
     // At s = s0: half of it.
     let s = 10f64.powf(pp.threshold(3));
     let u = element((s / (1.0 - s)).sqrt());
-    let got = pp.element_viscosity(&law, &ops, Dynamic(4), &u, h).unwrap();
+    let got = pp.element_viscosity(&law, &ops, Dynamic(4), &u, &ElementData::of_size(h)).unwrap();
     assert!((got.sensor - pp.threshold(3)).abs() < 1e-9, "{got:?}");
     let half = 0.5 * speed(&u) * h / 3.0;
     assert!((got.viscosity - half).abs() < 1e-7 * half, "{got:?} vs {half}");
@@ -100,25 +100,36 @@ fn the_sensor_is_the_highest_mode_share_and_the_viscosity_its_ramp() {
     let scaled = PerssonPeraire::new(Density).with_viscosity_scale(0.25).unwrap();
     let u = element(0.1);
     assert!(
-        (scaled.element_viscosity(&law, &ops, Dynamic(4), &u, h).unwrap().viscosity - 0.25 * full).abs() < 1e-13 * full
+        (scaled.element_viscosity(&law, &ops, Dynamic(4), &u, &ElementData::of_size(h)).unwrap().viscosity
+            - 0.25 * full)
+            .abs()
+            < 1e-13 * full
     );
     let capped = PerssonPeraire::new(Density).with_max_viscosity(0.1 * full).unwrap();
-    assert_eq!(capped.element_viscosity(&law, &ops, Dynamic(4), &u, h).unwrap().viscosity, 0.1 * full);
+    assert_eq!(
+        capped.element_viscosity(&law, &ops, Dynamic(4), &u, &ElementData::of_size(h)).unwrap().viscosity,
+        0.1 * full
+    );
     // A linear density has no highest mode: no viscosity, the floor as sensor.
     let linear: Vec<[f64; 3]> = ops.nodes().iter().map(|&xi| state::<1, 3>(1.0 + 0.5 * xi, [0.0], 1e5)).collect();
-    let got = pp.element_viscosity(&law, &ops, Dynamic(4), &linear, h).unwrap();
+    let got = pp.element_viscosity(&law, &ops, Dynamic(4), &linear, &ElementData::of_size(h)).unwrap();
     assert_eq!(got.viscosity, 0.0);
     assert!(got.sensor < -12.0, "{got:?}");
     // Bad element size or too few states: errors, not numbers.
     for bad in [0.0, -h, f64::NAN, f64::INFINITY] {
-        let (node, reason) = pp.element_viscosity(&law, &ops, Dynamic(4), &u, bad).unwrap_err();
+        let (node, reason) = pp.element_viscosity(&law, &ops, Dynamic(4), &u, &ElementData::of_size(bad)).unwrap_err();
         assert!(node == 0 && reason.contains("element size"), "{reason}");
     }
-    assert!(pp.element_viscosity(&law, &ops, Dynamic(4), &u[..3], h).unwrap_err().1.contains("3 states"));
-    assert!(pp.element_viscosity(&law, &ops, Dynamic(4), &[] as &[[f64; 3]], h).is_err());
+    assert!(
+        pp.element_viscosity(&law, &ops, Dynamic(4), &u[..3], &ElementData::of_size(h))
+            .unwrap_err()
+            .1
+            .contains("3 states")
+    );
+    assert!(pp.element_viscosity(&law, &ops, Dynamic(4), &[] as &[[f64; 3]], &ElementData::of_size(h)).is_err());
     let uniform = vec![state::<1, 3>(1.0, [0.0], 1e5); 4];
     assert_eq!(
-        pp.element_viscosity(&law, &ops, Dynamic(4), &uniform, h).unwrap(),
+        pp.element_viscosity(&law, &ops, Dynamic(4), &uniform, &ElementData::of_size(h)).unwrap(),
         ElementViscosity { sensor: SENSOR_FLOOR, viscosity: 0.0 }
     );
 }
@@ -226,7 +237,7 @@ impl ViscositySensor<1, 1, LinearAdvection<1>> for MeanState {
         _: &DgOperators,
         _: N,
         u: &[[f64; 1]],
-        _: f64,
+        _: &ElementData<1>,
     ) -> Result<ElementViscosity, (usize, String)> {
         Ok(ElementViscosity { sensor: 0.0, viscosity: 1e-3 * u.iter().map(|v| v[0]).sum::<f64>() / u.len() as f64 })
     }
@@ -309,7 +320,7 @@ fn a_sensor_giving_a_bad_viscosity_is_an_error() {
             _: &DgOperators,
             _: N,
             _: &[[f64; 1]],
-            _: f64,
+            _: &ElementData<1>,
         ) -> Result<ElementViscosity, (usize, String)> {
             Ok(ElementViscosity { sensor: 0.0, viscosity: self.0 })
         }

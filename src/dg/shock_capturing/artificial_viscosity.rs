@@ -4,34 +4,12 @@
 //! ([`crate::dg::ParabolicOperator`] with the law [`ConservedDiffusion`]).
 //!
 //! **Per element.** A [`ViscositySensor`] gives each element $e$ a
-//! viscosity $\varepsilon_e$ from its nodal states and its length
-//! $h_e = |\Omega_e|^{1/D}$. [`PerssonPeraire`] (Persson & Peraire, AIAA
-//! 2006-112) looks at the share of the highest modes of a sensor variable
-//! $\phi$ (ρ by default, as PyFR): with $\phi$ in orthonormal Legendre modes
-//! $m_{\mathbf k}$ on the element,
-//! $$S_e = \frac{\sum_{\max_d k_d = N} m_{\mathbf k}^2}{\sum_{\mathbf k} m_{\mathbf k}^2}
-//!   = \frac{\langle\phi - \hat\phi, \phi - \hat\phi\rangle}{\langle\phi, \phi\rangle},
-//! \qquad s_e = \log_{10} S_e,$$
-//! where $\hat\phi$ drops the modes whose largest index is $N$ (the
-//! tensor-product reading of "truncated to degree $N - 1$"; the inner
-//! products are those of the reference element), and
-//! $$\varepsilon_e = \min\Big(\varepsilon_{\max},\;
-//!   r(s_e)\,c_\varepsilon\,\lambda_e\,\frac{h_e}{N}\Big),\qquad
-//! r(s) = \begin{cases} 0 & s < s_0 - \kappa\\
-//!   \tfrac12\big(1 + \sin\tfrac{\pi (s - s_0)}{2\kappa}\big) & |s - s_0| \le \kappa\\
-//!   1 & s > s_0 + \kappa\end{cases},\qquad s_0 = -(c_0 + 4\log_{10} N),$$
-//! with $\lambda_e$ the largest wave speed $\max_{i,d}\lambda_{\max}(\mathbf u_i,
-//! \mathbf e_d)$ over the element's nodes ($|v_d| + c$ for Euler). The ramp
-//! and $s_0 \sim \log_{10} N^{-4}$ are Persson & Peraire's (their §3; the
-//! form is PyFR's `shocksensor.mako` and mirgecom's `artificial_viscosity`,
-//! `navier-stokes-and-shock-capturing.md` §4.1); $\varepsilon_0 = c_\varepsilon
-//! \lambda h/N$ is their scaling with $c_\varepsilon$ a parameter, so the
-//! viscosity has SI units in any problem (PyFR asks for an absolute
-//! `max-artvisc` instead; [`PerssonPeraire::with_max_viscosity`] is that cap).
-//! Defaults, chosen here and measured in the `shock-capturing` study
-//! (`docs/theory/shock-capturing.md` §3): $c_0 = 3$ (PyFR's documented
-//! example has $c_0 = 2$, mirgecom's double Mach example $c_0 \approx 4.1$),
-//! $\kappa = 1$ (mirgecom), $c_\varepsilon = 1$, no cap.
+//! viscosity $\varepsilon_e$ from its nodal states, its length
+//! $h_e = |\Omega_e|^{1/D}$ and, for a sensor that asks for it, its
+//! interface residual ([`ElementData`]): [`super::PerssonPeraire`]'s modal
+//! sensor (Persson & Peraire, AIAA 2006-112), [`super::HartmannResidual`]'s
+//! residual-based viscosity (Hartmann & Houston, J. Comput. Phys. 183 (2002)
+//! 508), or a [`FixedViscosity`]; each module gives its formulas.
 //!
 //! **Continuous.** Every mesh vertex takes the largest $\varepsilon_e$ of the
 //! elements that share it (found through the face connectivity, periodic
@@ -65,7 +43,7 @@
 //! not get their common maximum.
 
 use super::for_each_tensor_node;
-use super::indicator::{IndicatorVariable, highest_mode_fraction, variable_values, with_scratch};
+use super::hartmann::interface_residual;
 use crate::dg::kernel::{KernelJob, LineLength, dispatch};
 use crate::dg::parabolic::for_each_chunk;
 use crate::dg::space::check_cfl;
@@ -112,6 +90,51 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> DiffusiveLaw<D,
     }
 }
 
+/// What a sensor knows of one element besides its node states.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ElementData<const NV: usize> {
+    /// $h_e = |\Omega_e|^{1/D}$ (m).
+    pub size: f64,
+    /// The element mean of the interface residual $|R_i|$ of each
+    /// conserved variable (its units per second; see
+    /// [`super::HartmannResidual`]); zero unless the sensor asks for it
+    /// ([`ViscositySensor::uses_residual`]).
+    pub residual: [f64; NV],
+}
+
+impl<const NV: usize> ElementData<NV> {
+    /// An element of length `size` (m) without a residual.
+    pub fn of_size(size: f64) -> Self {
+        Self { size, residual: [0.0; NV] }
+    }
+
+    /// The size, or an error (node 0) unless positive and finite.
+    pub(super) fn checked_size(&self) -> Result<f64, (usize, String)> {
+        let h = self.size;
+        if h > 0.0 && h.is_finite() { Ok(h) } else { Err((0, format!("element size {h:e} m must be in (0, inf)"))) }
+    }
+}
+
+/// The largest wave speed $\lambda_e = \max_{i,d}\lambda_{\max}(\mathbf u_i,
+/// \mathbf e_d)$ over the states `u`, or an error naming the node.
+pub(super) fn max_wave_speed<const D: usize, const NV: usize, L: ConservationLaw<D, NV>>(
+    law: &L,
+    u: &[[f64; NV]],
+) -> Result<f64, (usize, String)> {
+    let mut speed: f64 = 0.0;
+    for (i, ui) in u.iter().enumerate() {
+        for d in 0..D {
+            let e: [f64; D] = std::array::from_fn(|k| if k == d { 1.0 } else { 0.0 });
+            let s = law.max_wave_speed(ui, &e);
+            if !(s >= 0.0 && s.is_finite()) {
+                return Err((i, format!("wave speed {s} for the artificial viscosity")));
+            }
+            speed = speed.max(s);
+        }
+    }
+    Ok(speed)
+}
+
 /// What a sensor found in one element.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ElementViscosity {
@@ -130,18 +153,24 @@ pub const SENSOR_FLOOR: f64 = -30.0;
 pub trait ViscositySensor<const D: usize, const NV: usize, L: ConservationLaw<D, NV>>: Clone + Send + Sync {
     /// $\varepsilon_e$ and the sensor value of an element with node states
     /// `u` (tensor order, degree `ops.degree()` ≥ 1, `n` = `ops.n()` nodes
-    /// per direction as a [`LineLength`]) and length `size` (m, positive);
-    /// an error names the node (an index into `u`) and what is wrong.
+    /// per direction as a [`LineLength`]) and `element`'s length (m,
+    /// positive) and residual; an error names the node (an index into `u`)
+    /// and what is wrong.
     fn element_viscosity<N: LineLength>(
         &self,
         law: &L,
         ops: &DgOperators,
         n: N,
         u: &[[f64; NV]],
-        size: f64,
+        element: &ElementData<NV>,
     ) -> Result<ElementViscosity, (usize, String)>;
     /// Name for reports.
     fn name(&self) -> &'static str;
+    /// Whether the sensor reads [`ElementData::residual`] (default: no; the
+    /// operator then skips the face pass that computes it).
+    fn uses_residual(&self) -> bool {
+        false
+    }
     /// Checks the sensor against the law (default: nothing to check).
     fn validate(&self) -> Result<(), DgError> {
         Ok(())
@@ -156,10 +185,7 @@ pub struct FixedViscosity(f64);
 impl FixedViscosity {
     /// $\varepsilon$ everywhere; an error unless in $[0, \infty)$.
     pub fn new(viscosity: f64) -> Result<Self, DgError> {
-        if !(viscosity >= 0.0 && viscosity.is_finite()) {
-            return Err(invalid("viscosity", format!("{viscosity} must be in [0, inf) m^2/s")));
-        }
-        Ok(Self(viscosity))
+        Ok(Self(non_negative("viscosity", viscosity)?))
     }
 
     /// $\varepsilon$ (m²/s).
@@ -176,7 +202,7 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> ViscositySensor
         _: &DgOperators,
         _: N,
         _: &[[f64; NV]],
-        _: f64,
+        _: &ElementData<NV>,
     ) -> Result<ElementViscosity, (usize, String)> {
         Ok(ElementViscosity { sensor: 0.0, viscosity: self.0 })
     }
@@ -185,159 +211,30 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> ViscositySensor
     }
 }
 
-/// The default $c_0$ of [`PerssonPeraire`] (see the module documentation).
-pub const PP_THRESHOLD_OFFSET: f64 = 3.0;
-/// The default ramp half-width $\kappa$ of [`PerssonPeraire`] (mirgecom's default).
-pub const PP_RAMP_HALF_WIDTH: f64 = 1.0;
-/// The default $c_\varepsilon$ of [`PerssonPeraire`].
-pub const PP_VISCOSITY_SCALE: f64 = 1.0;
-
-/// The Persson–Peraire (2006) modal sensor with the smooth ramp (see the
-/// module documentation), on the variable `I`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PerssonPeraire<I> {
-    variable: I,
-    offset: f64,
-    half_width: f64,
-    scale: f64,
-    max_viscosity: f64,
-}
-
-impl<I> PerssonPeraire<I> {
-    /// The sensor on `variable` with the defaults [`PP_THRESHOLD_OFFSET`],
-    /// [`PP_RAMP_HALF_WIDTH`], [`PP_VISCOSITY_SCALE`] and no cap.
-    pub fn new(variable: I) -> Self {
-        Self {
-            variable,
-            offset: PP_THRESHOLD_OFFSET,
-            half_width: PP_RAMP_HALF_WIDTH,
-            scale: PP_VISCOSITY_SCALE,
-            max_viscosity: f64::INFINITY,
-        }
-    }
-
-    /// $c_0$ in $s_0 = -(c_0 + 4\log_{10}N)$: larger switches on earlier;
-    /// an error unless finite.
-    pub fn with_threshold_offset(mut self, c0: f64) -> Result<Self, DgError> {
-        if !c0.is_finite() {
-            return Err(invalid("threshold_offset", format!("{c0} must be finite")));
-        }
-        self.offset = c0;
-        Ok(self)
-    }
-
-    /// The ramp half-width $\kappa$ (decades of $S_e$); an error unless
-    /// positive and finite.
-    pub fn with_ramp_half_width(mut self, kappa: f64) -> Result<Self, DgError> {
-        if !(kappa > 0.0 && kappa.is_finite()) {
-            return Err(invalid("ramp_half_width", format!("{kappa} must be in (0, inf)")));
-        }
-        self.half_width = kappa;
-        Ok(self)
-    }
-
-    /// $c_\varepsilon$ in $\varepsilon_0 = c_\varepsilon\lambda h/N$; an error
-    /// unless in $[0, \infty)$.
-    pub fn with_viscosity_scale(mut self, c: f64) -> Result<Self, DgError> {
-        if !(c >= 0.0 && c.is_finite()) {
-            return Err(invalid("viscosity_scale", format!("{c} must be in [0, inf)")));
-        }
-        self.scale = c;
-        Ok(self)
-    }
-
-    /// The cap $\varepsilon_{\max}$ (m²/s); an error unless positive
-    /// (infinity means no cap).
-    pub fn with_max_viscosity(mut self, eps: f64) -> Result<Self, DgError> {
-        if !(eps > 0.0) {
-            return Err(invalid("max_viscosity", format!("{eps} must be in (0, inf]")));
-        }
-        self.max_viscosity = eps;
-        Ok(self)
-    }
-
-    /// The variable the sensor looks at.
-    pub fn variable(&self) -> &I {
-        &self.variable
-    }
-
-    /// $(c_0, \kappa, c_\varepsilon, \varepsilon_{\max})$.
-    pub fn parameters(&self) -> (f64, f64, f64, f64) {
-        (self.offset, self.half_width, self.scale, self.max_viscosity)
-    }
-
-    /// $s_0 = -(c_0 + 4\log_{10}N)$ at degree `degree` ≥ 1.
-    pub fn threshold(&self, degree: usize) -> f64 {
-        -(self.offset + 4.0 * (degree.max(1) as f64).log10())
-    }
-
-    /// The ramp $r(s) \in [0, 1]$ at degree `degree`; $r(-\infty) = 0$, and
-    /// a NaN sensor gives 0.
-    pub fn ramp(&self, s: f64, degree: usize) -> f64 {
-        let x = s - self.threshold(degree);
-        if x.is_nan() || x < -self.half_width {
-            0.0
-        } else if x > self.half_width {
-            1.0
-        } else {
-            0.5 * (1.0 + (std::f64::consts::FRAC_PI_2 * x / self.half_width).sin())
-        }
+/// `value` if in $[0, \infty)$, else an error naming `field`.
+pub(super) fn non_negative(field: &'static str, value: f64) -> Result<f64, DgError> {
+    if value >= 0.0 && value.is_finite() {
+        Ok(value)
+    } else {
+        Err(invalid(field, format!("{value} must be in [0, inf)")))
     }
 }
 
-impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, I: IndicatorVariable<D, NV, L>>
-    ViscositySensor<D, NV, L> for PerssonPeraire<I>
-{
-    fn element_viscosity<N: LineLength>(
-        &self,
-        law: &L,
-        ops: &DgOperators,
-        n: N,
-        u: &[[f64; NV]],
-        size: f64,
-    ) -> Result<ElementViscosity, (usize, String)> {
-        let nn = ops.n().pow(D as u32);
-        let Some(u) = u.get(..nn) else {
-            return Err((0, format!("{} states for an element of {nn} nodes", u.len())));
-        };
-        if !(size > 0.0 && size.is_finite()) {
-            return Err((0, format!("element size {size:e} m must be in (0, inf)")));
-        }
-        let fraction = with_scratch(nn, |modes| {
-            variable_values(&self.variable, law, u, modes, "viscosity sensor")?;
-            Ok(highest_mode_fraction::<D, N>(ops, n, modes))
-        })?;
-        let sensor = if fraction > 0.0 { fraction.log10().max(SENSOR_FLOOR) } else { SENSOR_FLOOR };
-        let degree = ops.degree();
-        let r = self.ramp(sensor, degree);
-        if r == 0.0 || self.scale == 0.0 {
-            return Ok(ElementViscosity { sensor, viscosity: 0.0 });
-        }
-        let mut speed: f64 = 0.0;
-        for (i, ui) in u.iter().enumerate() {
-            for d in 0..D {
-                let e: [f64; D] = std::array::from_fn(|k| if k == d { 1.0 } else { 0.0 });
-                let s = law.max_wave_speed(ui, &e);
-                if !(s >= 0.0 && s.is_finite()) {
-                    return Err((i, format!("wave speed {s} for the artificial viscosity")));
-                }
-                speed = speed.max(s);
-            }
-        }
-        let viscosity = (r * self.scale * speed * size / degree as f64).min(self.max_viscosity);
-        Ok(ElementViscosity { sensor, viscosity })
-    }
-
-    fn name(&self) -> &'static str {
-        "persson-peraire"
-    }
-
-    fn validate(&self) -> Result<(), DgError> {
-        self.variable.validate()
-    }
+/// `value` if in $(0, \infty]$ (infinity: no limit), else an error naming `field`.
+pub(super) fn positive_or_infinite(field: &'static str, value: f64) -> Result<f64, DgError> {
+    if value > 0.0 { Ok(value) } else { Err(invalid(field, format!("{value} must be in (0, inf]"))) }
 }
 
-fn invalid(field: &'static str, reason: String) -> DgError {
+/// The first $(N+1)^D$ of an element's states `u`, or an error (node 0).
+pub(super) fn element_states<'a, const D: usize, const NV: usize>(
+    ops: &DgOperators,
+    u: &'a [[f64; NV]],
+) -> Result<&'a [[f64; NV]], (usize, String)> {
+    let nn = ops.n().pow(D as u32);
+    u.get(..nn).ok_or_else(|| (0, format!("{} states for an element of {nn} nodes", u.len())))
+}
+
+pub(super) fn invalid(field: &'static str, reason: String) -> DgError {
     DgError::InvalidParameter { field, reason }
 }
 
@@ -354,8 +251,10 @@ pub struct ViscosityFields {
 
 /// Buffers of the viscosity field, reused by every evaluation.
 #[derive(Debug, Default)]
-struct Field {
+struct Field<const NV: usize> {
     element: Vec<ElementViscosity>,
+    /// The interface residual per element (sensors that use it).
+    residual: Vec<[f64; NV]>,
     corner: Vec<f64>,
     node: Vec<f64>,
 }
@@ -368,6 +267,7 @@ struct Sense<'a, const D: usize, const NV: usize, L, S> {
     u: &'a [[f64; NV]],
     t: f64,
     size: &'a [f64],
+    residual: &'a [[f64; NV]],
     element: &'a mut [ElementViscosity],
 }
 
@@ -376,12 +276,13 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
 {
     type Output = Result<(), DgError>;
     fn run<N: LineLength>(self, n: N) -> Self::Output {
-        let Sense { law, sensor, space, u, t, size, element } = self;
+        let Sense { law, sensor, space, u, t, size, residual, element } = self;
         let (nn, ops) = (space.nodes_per_element(), space.operators());
         for_each_chunk(space.parallelism, element, 1, |e, out| {
             let ue = &u[e * nn..(e + 1) * nn];
+            let data = ElementData { size: size[e], residual: residual.get(e).copied().unwrap_or([0.0; NV]) };
             let v = sensor
-                .element_viscosity(law, ops, n, ue, size[e])
+                .element_viscosity(law, ops, n, ue, &data)
                 .map_err(|(i, reason)| space.state_error(t, e, i, &ue[i.min(nn - 1)], reason))?;
             if !(v.viscosity >= 0.0 && v.viscosity.is_finite()) {
                 let reason = format!("sensor `{}` gave the viscosity {:e} (m^2/s)", sensor.name(), v.viscosity);
@@ -401,10 +302,14 @@ pub struct ArtificialViscosity<const D: usize, const NV: usize, L, S> {
     inner: ParabolicOperator<D, NV, ConservedDiffusion<L>>,
     /// $h_e$ (m) per element.
     size: Vec<f64>,
+    /// $|\Omega_e|$ (m^D) per element.
+    volume: Vec<f64>,
+    /// The quadrature weight of each face node on the reference face.
+    face_weight: Vec<f64>,
     /// Pairs of coincident element corners across interior faces (slots
     /// `e * 2^D + corner`).
     links: Vec<[u32; 2]>,
-    field: Mutex<Field>,
+    field: Mutex<Field<NV>>,
     /// Whether the last [`SpatialOperator::apply`] had any viscosity (else
     /// the inner operator's boundary fluxes are stale and zero is right).
     active: bool,
@@ -428,15 +333,17 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
         let inner = ParabolicOperator::new(space, ConservedDiffusion(law.clone()), scheme, bcs)?;
         let (n, nn, ne) = (space.operators().n(), space.nodes_per_element(), space.n_elements());
         let w = space.operators().weights();
-        let mut size = vec![0.0; ne];
-        for (e, h) in size.iter_mut().enumerate() {
-            let mut volume = 0.0;
+        let mut volume = vec![0.0; ne];
+        for (e, vol) in volume.iter_mut().enumerate() {
             for_each_tensor_node::<D>(n, |m, idx| {
                 let weight: f64 = idx.iter().take(D).map(|&k| w[k]).product();
-                volume += weight / space.inv_jacobian[e * nn + m];
+                *vol += weight / space.inv_jacobian[e * nn + m];
             });
-            *h = volume.powf(1.0 / D as f64);
         }
+        let size = volume.iter().map(|v| v.powf(1.0 / D as f64)).collect();
+        // Face nodes are a tensor grid in D - 1 directions.
+        let face_weight =
+            (0..space.nodes_per_face()).map(|k| (0..D - 1).map(|d| w[(k / n.pow(d as u32)) % n]).product()).collect();
         let corner_of = |node: usize| -> Option<u32> {
             let (e, mut local) = (node / nn, node % nn);
             let mut c = 0;
@@ -463,13 +370,14 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
         }
         let field = Field {
             element: vec![ElementViscosity::default(); ne],
+            residual: if sensor.uses_residual() { vec![[0.0; NV]; ne] } else { Vec::new() },
             corner: vec![0.0; ne << D],
             node: vec![0.0; space.n_nodes()],
         };
         let mut inner = inner;
         // Full length from the start: `apply` swaps it with the field's nodes.
         *inner.node_scale_mut() = vec![0.0; space.n_nodes()];
-        Ok(Self { law, sensor, inner, size, links, field: Mutex::new(field), active: false })
+        Ok(Self { law, sensor, inner, size, volume, face_weight, links, field: Mutex::new(field), active: false })
     }
 
     /// The sensor.
@@ -497,15 +405,20 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
     }
 
     /// The viscosity of `u` into `field`; whether any element has some.
-    fn evaluate(&self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64, field: &mut Field) -> Result<bool, DgError> {
-        let Field { element, corner, node } = field;
+    fn evaluate(&self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64, field: &mut Field<NV>) -> Result<bool, DgError> {
+        let Field { element, residual, corner, node } = field;
         let nn = space.nodes_per_element();
         if element.len() != self.size.len() || node.len() != u.len() {
             // Only after a panic inside an earlier evaluation left the buffers out.
             return Err(DgError::SizeMismatch { what: "viscosity buffers", expected: u.len(), got: node.len() });
         }
         let (law, sensor, size, ops) = (&self.law, &self.sensor, &self.size[..], space.operators());
-        dispatch(ops.n(), Sense { law, sensor, space, u, t, size, element })?;
+        if !residual.is_empty() {
+            interface_residual(law, space, u, &self.face_weight, &self.volume, residual)
+                .map_err(|(i, reason)| space.state_error(t, i / nn, i % nn, &u[i], reason))?;
+        }
+        let residual = &residual[..];
+        dispatch(ops.n(), Sense { law, sensor, space, u, t, size, residual, element })?;
         if element.iter().all(|v| v.viscosity == 0.0) {
             node.iter_mut().for_each(|v| *v = 0.0);
             return Ok(false);

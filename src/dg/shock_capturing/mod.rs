@@ -10,7 +10,8 @@
 //!   serves the subcell faces.
 //! * [`ArtificialViscosity`]: an added operator $\nabla\cdot(\varepsilon\nabla\mathbf u)$
 //!   through the second-order operator, with $\varepsilon$ per element from
-//!   a [`ViscositySensor`] ([`PerssonPeraire`]'s modal sensor and ramp, or a
+//!   a [`ViscositySensor`] ([`PerssonPeraire`]'s modal sensor and ramp,
+//!   [`HartmannResidual`]'s residual-based viscosity, or a
 //!   [`FixedViscosity`]), made continuous through the vertices, capped,
 //!   and in the step limit.
 //! * [`ZhangShuLimiter`]: the positivity-preserving limiter of Zhang & Shu
@@ -33,18 +34,22 @@
 //! side ([`SubcellBlending::alpha_per_node`] for VTK output).
 
 mod artificial_viscosity;
+mod hartmann;
 mod indicator;
+mod persson_peraire;
 mod subcell_blending;
 mod zhang_shu;
 
 pub use artificial_viscosity::{
-    ArtificialViscosity, ConservedDiffusion, ElementViscosity, FixedViscosity, PP_RAMP_HALF_WIDTH, PP_THRESHOLD_OFFSET,
-    PP_VISCOSITY_SCALE, PerssonPeraire, SENSOR_FLOOR, ViscosityFields, ViscositySensor,
+    ArtificialViscosity, ConservedDiffusion, ElementData, ElementViscosity, FixedViscosity, SENSOR_FLOOR,
+    ViscosityFields, ViscositySensor,
 };
+pub use hartmann::{HARTMANN_CAP_SCALE, HARTMANN_CONSTANT, HARTMANN_EXPONENT, HartmannResidual};
 pub use indicator::{
     BlendingIndicator, Component, Density, DensityTimesPressure, FixedBlending, HennemannGassner, IndicatorVariable,
     Pressure, SHARPNESS, THRESHOLD_A, THRESHOLD_C, modal_energy,
 };
+pub use persson_peraire::{PP_RAMP_HALF_WIDTH, PP_THRESHOLD_OFFSET, PP_VISCOSITY_SCALE, PerssonPeraire};
 pub use subcell_blending::{BLENDING_CACHE_LEN, SubcellBlending};
 pub use zhang_shu::{Bounds, BoundsMonitor, ZhangShuLimiter};
 
