@@ -142,9 +142,11 @@ fn shock_tubes() {
 /// errors falling (density order ≥ 0.5), errors pinned; the blending alone
 /// fails the two near-vacuum cases with an error naming time, element and
 /// state (the study asserts the positivity claim, this test the failures);
-/// the same for the artificial viscosity alone (`av`) and with the limiter
-/// (`av-zs`, which finishes all three at N = 3); Becker's shock gets no
-/// artificial viscosity on 8 elements and more than the physical one on 4;
+/// the same for the artificial viscosity alone (`av`, and Hartmann's
+/// `av-hr`) and with the limiter (`av-zs`, which finishes all three at N =
+/// 3); Becker's shock gets no Persson–Peraire viscosity on 8 elements and
+/// more than the physical one on 4, and a Hartmann viscosity below a tenth
+/// of the physical one on both;
 /// the extremes (Mach 50 shock, density ratio 1e8, pressure ratio 1e10) at
 /// N = 3, 240 DOF: both limited schemes finish with positive states; the
 /// Sedov blast on 16² elements (p0 = 1e-5 and 1e-14), front within 3.5 % of R = 0.75.
@@ -157,16 +159,16 @@ fn shock_capturing() {
     }
     pin("shock_capturing", &out.results);
     let runs: Vec<_> = out.json_rows.iter().filter(|r| r.get("kind").is_none()).collect();
-    assert_eq!(runs.len(), 3 * 4 * 3, "three cases, four schemes, three resolutions");
+    assert_eq!(runs.len(), 3 * 5 * 3, "three cases, five schemes, three resolutions");
     for row in &runs {
         let (case, scheme) = (row["case"].as_str().unwrap(), row["scheme"].as_str().unwrap());
         let failure = row["failure"].as_str();
         match (scheme, case) {
-            ("blend-zs" | "av-zs", _) | ("blend" | "av", "sod") => {
+            ("blend-zs" | "av-zs", _) | ("blend" | "av" | "av-hr", "sod") => {
                 assert!(failure.is_none(), "{row}");
                 assert!(row["min_density"].as_f64().unwrap() > 0.0 && row["min_pressure"].as_f64().unwrap() > 0.0);
             }
-            ("blend" | "av", _) => {
+            ("blend" | "av" | "av-hr", _) => {
                 let msg = failure.unwrap_or_else(|| panic!("{scheme} alone is not positive: {row}"));
                 assert!(msg.contains("is not positive") && msg.contains("element") && msg.contains("at t ="), "{msg}");
             }
@@ -176,16 +178,23 @@ fn shock_capturing() {
     // The extremes (Mach 50, density ratio 1e8, pressure ratio 1e10) at N = 3: the positivity-preserving
     // variant finishes each, every failure of the others names time, element and state.
     let extremes: Vec<_> = out.json_rows.iter().filter(|r| r["kind"] == "extreme").collect();
-    assert_eq!(extremes.len(), 3 * 7);
+    assert_eq!(extremes.len(), 3 * 8);
     let becker: Vec<_> = out.json_rows.iter().filter(|r| r["kind"] == "smooth" && r["case"] == "becker").collect();
-    assert_eq!(becker.len(), 2);
+    assert_eq!(becker.len(), 4);
+    let mut residual = [0.0; 2];
     for row in becker {
         let ratio = row["av_ratio"].as_f64().unwrap();
-        match row["elements"].as_u64().unwrap() {
-            8 => assert_eq!(ratio, 0.0, "resolved (h = 1.8 l): no artificial viscosity: {row}"),
-            _ => assert!(ratio > 1.0, "under-resolved (h = 3.6 l): it switches on: {row}"),
+        match (row["scheme"].as_str().unwrap(), row["elements"].as_u64().unwrap()) {
+            ("av", 8) => assert_eq!(ratio, 0.0, "resolved (h = 1.8 l): no artificial viscosity: {row}"),
+            ("av", _) => assert!(ratio > 1.0, "under-resolved (h = 3.6 l): it switches on: {row}"),
+            ("av-hr", 8) => residual[1] = ratio,
+            ("av-hr", _) => residual[0] = ratio,
+            _ => panic!("unexpected row {row}"),
         }
     }
+    // Hartmann's viscosity is on everywhere but small against the physical one (measured 2.9e-2 on 4
+    // elements, 1.3e-3 on 8) and falls fast with h.
+    assert!(residual[0] < 0.1 && residual[1] > 0.0 && residual[1] < residual[0] / 10.0, "{residual:?}");
     for row in extremes {
         match (row["scheme"].as_str().unwrap(), row["failure"].as_str()) {
             ("blend-zs" | "weak-zs", Some(f)) => panic!("{row}: {f}"),
@@ -200,9 +209,11 @@ fn shock_capturing() {
     for row in sedov {
         assert!(row["failure"].is_null() && row["relative_error"].as_f64().unwrap().abs() <= 0.035, "{row}");
     }
-    // Sod: no overshoot above 0.1 % of the density range (measured 3e-4).
+    // Sod: no overshoot above 0.1 % of the density range (measured 3e-4), 1 % for `av-hr` (measured
+    // 2.4e-3 to 4.7e-3: the residual viscosity is smaller and smears less).
     for row in runs.iter().filter(|r| r["case"] == "sod") {
-        assert!(row["overshoot"].as_f64().unwrap() < 1e-3, "{row}");
+        let bound = if row["scheme"] == "av-hr" { 1e-2 } else { 1e-3 };
+        assert!(row["overshoot"].as_f64().unwrap() < bound, "{row}");
     }
 }
 

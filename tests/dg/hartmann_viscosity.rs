@@ -91,7 +91,7 @@ fn the_interface_residual_of_a_step_is_the_upwind_flux_jump_per_volume() {
     let h = 0.25 / 3.0;
     let eps = h * h * (h / ell).powf(-HARTMANN_EXPONENT) * 4.0 * a / q;
     assert!((f.element_viscosity[0] - eps).abs() <= 1e-13 * eps, "{:?} vs {eps}", f.element_viscosity);
-    assert_eq!(f.element_viscosity[1], 0.0);
+    assert!(f.element_viscosity[1] <= 1e-12 * eps, "{:?}", f.element_viscosity);
     assert!((sensor.residual_viscosity(0.25, 3, 4.0 * a / q) - eps).abs() <= 1e-15 * eps);
     // The cap c λ h / N.
     let capped = HartmannResidual::new(ell, [q]).unwrap().with_cap_scale(1e-3).unwrap();
@@ -99,6 +99,28 @@ fn the_interface_residual_of_a_step_is_the_upwind_flux_jump_per_volume() {
     let f = av.fields(&space, &u, 0.0).unwrap();
     let cap = 1e-3 * a * 0.25 / 3.0;
     assert!(cap < eps && (f.element_viscosity[0] - cap).abs() <= 1e-15 * cap, "{:?}", f.element_viscosity);
+}
+
+/// The volume part: Burgers, N = 1, two periodic elements of h = 0.5 with a
+/// continuous tent (u = 1 → 3 → 1), so no face jump. The collocated flux
+/// I₁(u²/2) has the slope (u₁² − u₀²)/(2h), the exact divergence is u_i
+/// (u₁ − u₀)/h; they differ by (Δu)²/(2h) at both nodes, so the element mean
+/// is (Δu)²/(2h) = 4 (1/s with q = 1).
+#[test]
+fn the_volume_residual_is_the_collocation_error_of_the_flux() {
+    use kinspray::equations::Burgers;
+    let mesh = CartesianMesh::<1>::cube(0.0, 1.0, 2, true).build().unwrap();
+    let space = DgSpace::new(&mesh, DgParams { degree: 1, ..Default::default() }).unwrap();
+    let u = space.project(|x| [1.0 + 2.0 * (1.0 - (2.0 * x[0] - 1.0).abs())]);
+    assert_eq!(u, vec![[1.0], [3.0], [3.0], [1.0]]);
+    let sensor = HartmannResidual::new(1.0, [1.0]).unwrap();
+    let av =
+        ArtificialViscosity::new(&space, Burgers::<1>::new(), sensor, ViscousScheme::Br1, BoundaryConditions::new())
+            .unwrap();
+    let f = av.fields(&space, &u, 0.0).unwrap();
+    for e in 0..2 {
+        assert!((f.sensor[2 * e] - 4.0).abs() <= 1e-14, "{:?}", f.sensor);
+    }
 }
 
 /// Smooth flow: an Euler density wave evolved by the plain weak form for a
@@ -205,8 +227,11 @@ fn the_viscosity_does_not_depend_on_the_units() {
     for (a, b) in si.element_viscosity.iter().zip(&mm.element_viscosity) {
         assert!((b - k * k * a).abs() <= 1e-10 * k * k * a.max(1e-300), "{a} m^2/s vs {b} mm^2/s");
     }
+    // Rates agree to round-off of the largest (elements far from the jump
+    // see only the metric's round-off, below HARTMANN_ROUND_OFF).
+    let top = si.sensor.iter().copied().fold(0.0, f64::max);
     for (a, b) in si.sensor.iter().zip(&mm.sensor) {
-        assert!((a - b).abs() <= 1e-10 * a.abs().max(1e-300), "rate {a} vs {b} 1/s");
+        assert!((a - b).abs() <= 1e-10 * top, "rate {a} vs {b} 1/s");
     }
 }
 

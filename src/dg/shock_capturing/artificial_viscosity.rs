@@ -43,7 +43,7 @@
 //! not get their common maximum.
 
 use super::for_each_tensor_node;
-use super::hartmann::interface_residual;
+use super::hartmann::{add_volume_residual, interface_residual};
 use crate::dg::kernel::{KernelJob, LineLength, dispatch};
 use crate::dg::parabolic::for_each_chunk;
 use crate::dg::space::check_cfl;
@@ -416,6 +416,7 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
         if !residual.is_empty() {
             interface_residual(law, space, u, &self.face_weight, &self.volume, residual)
                 .map_err(|(i, reason)| space.state_error(t, i / nn, i % nn, &u[i], reason))?;
+            add_volume_residual(law, space, u, &self.volume, t, residual)?;
         }
         let residual = &residual[..];
         dispatch(ops.n(), Sense { law, sensor, space, u, t, size, residual, element })?;

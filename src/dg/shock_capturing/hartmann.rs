@@ -10,28 +10,37 @@
 //! $\mathbf R \sim [\mathbf u]/h$ and $\varepsilon \sim h^{1-\beta}$, a
 //! first-order smearing over about one cell.
 //!
-//! **The residual of the scheme.** In the collocated Gauss–Lobatto DGSEM the
-//! semidiscrete time derivative is, node by node, the strong divergence of
-//! the interpolated flux plus the lifted face terms,
-//! $\partial_t\mathbf u_i = -(\nabla\cdot\mathbf F)_i - \frac{s_i}{J_i w_0}
-//! (\mathbf F^* - \mathbf F(\mathbf u_i))\cdot\mathbf n$ at face nodes. So
-//! with the scheme's own $\partial_t\mathbf u_h$ the volume part of
-//! $\mathbf R$ cancels exactly and the residual is the lifted face
-//! mismatch; its element mean is
-//! $$|R_i|_e = \frac{1}{|\Omega_e|}\sum_{f \subset \partial\Omega_e}\int_f
-//!   \big|F^*_i(\mathbf u^-, \mathbf u^+, \mathbf n) - F_i(\mathbf u^-)\cdot\mathbf n\big|\,ds,$$
-//! evaluated here with the local Lax–Friedrichs flux
+//! **The residual of the polynomial state.** $\mathbf R$ is evaluated for
+//! the DG state $\mathbf u_h$ with the scheme's own time derivative. In the
+//! collocated Gauss–Lobatto DGSEM that derivative is, node by node, minus
+//! the strong divergence of the *interpolated* flux plus the lifted face
+//! terms, $\partial_t\mathbf u_i = -(\nabla\cdot I_N\mathbf F)_i -
+//! \frac{s_i}{J_i w_0}(\mathbf F^* - \mathbf F(\mathbf u_i))\cdot\mathbf n$
+//! (face nodes only), so
+//! $$\mathbf R_i = \big(\nabla\cdot\mathbf F(\mathbf u_h) - \nabla\cdot I_N\mathbf F(\mathbf u_h)\big)_i -
+//!   \text{lift}_i(\mathbf F^* - \mathbf F),$$
+//! a volume part (the collocation error of the flux: zero for a linear
+//! flux, $O(h^N)$ in smooth flow, $O([\mathbf u]/h)$ at a jump inside an
+//! element) and an interface part (the face mismatch). The exact divergence
+//! $\nabla\cdot\mathbf F(\mathbf u_h) = \frac1J\sum_k
+//! \frac{\partial\tilde{\mathbf F}_k}{\partial\mathbf u}\,\partial_{\xi_k}\mathbf u_h$,
+//! $\tilde{\mathbf F}_k = J\mathbf a^k\cdot\mathbf F$, is taken by
+//! forward-mode dual numbers. The element mean of $|R_i|$ is the sum of
+//! the two parts' means (the LGL quadrature in the volume,
+//! $\frac{1}{|\Omega_e|}\sum_f\int_f |F^*_i - F_i(\mathbf u^-)\cdot\mathbf n|\,ds$
+//! on the faces), with the face flux the local Lax–Friedrichs
 //! $\mathbf F^* = \tfrac12(\mathbf F^- + \mathbf F^+)\cdot\mathbf n -
 //! \tfrac12\lambda(\mathbf u^+ - \mathbf u^-)$, $\lambda$ the larger wave
-//! speed of the two sides, on every interior face (the LGL face quadrature).
-//! This needs no time derivative from a previous stage (the lag that
-//! `gas-dynamics.md` §4.1 warns of) and reads the same in a steady run,
-//! where $\partial_t\mathbf u_h \to 0$. It is the first-order part's
-//! residual: a physical viscous term does not enter (a resolved viscous
-//! shock has small face jumps, so small $\varepsilon$). Boundary faces are
-//! not counted: an element at a boundary is seen through its interior
-//! faces. Unlike the modal sensor of [`super::PerssonPeraire`] it sees a
-//! jump that sits on an element face.
+//! speed of the two sides, on every interior face. This needs no time
+//! derivative from a previous stage (the lag that `gas-dynamics.md` §4.1
+//! warns of) and reads the same in a steady run. It is the first-order
+//! part's residual: a physical viscous term does not enter (a resolved
+//! viscous shock has small face jumps and a small collocation error, so a
+//! small $\varepsilon$). Boundary faces are not counted: an element at a
+//! boundary is seen through its volume and interior faces. Unlike the
+//! modal sensor of [`super::PerssonPeraire`] it sees a jump that sits on an
+//! element face; like it, it is blind at the first stage to a jump of a
+//! *linear* field inside an element whose faces are continuous.
 //!
 //! **SI units.** Hartmann's formula is written for non-dimensional
 //! variables. Here each component is divided by a reference scale $q_i$
@@ -67,6 +76,11 @@ pub const HARTMANN_CONSTANT: f64 = 1.0;
 pub const HARTMANN_EXPONENT: f64 = 0.1;
 /// The default $c_{\max}$ of [`HartmannResidual`] (the cap $c_{\max}\lambda h/N$).
 pub const HARTMANN_CAP_SCALE: f64 = 1.0;
+
+/// A residual viscosity below this fraction of the first-order $\lambda_e
+/// h_e/N$ is round-off (the free-stream error of the metric terms, about
+/// 1e-13 relative on a Cartesian mesh) and gives none.
+pub const HARTMANN_ROUND_OFF: f64 = 1e-10;
 
 /// Hartmann's residual-based viscosity (see the module documentation).
 #[derive(Clone, Debug, PartialEq)]
@@ -173,8 +187,11 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> ViscositySensor
         if eps == 0.0 {
             return Ok(ElementViscosity { sensor: rate, viscosity: 0.0 });
         }
-        let cap = self.cap_scale * max_wave_speed(law, u)? * size / degree as f64;
-        Ok(ElementViscosity { sensor: rate, viscosity: eps.min(cap).min(self.max_viscosity) })
+        let first_order = max_wave_speed(law, u)? * size / degree as f64;
+        if eps < HARTMANN_ROUND_OFF * first_order {
+            return Ok(ElementViscosity { sensor: rate, viscosity: 0.0 });
+        }
+        Ok(ElementViscosity { sensor: rate, viscosity: eps.min(self.cap_scale * first_order).min(self.max_viscosity) })
     }
 
     fn name(&self) -> &'static str {
@@ -229,4 +246,94 @@ pub(super) fn interface_residual<const D: usize, const NV: usize, L: Conservatio
         r.iter_mut().for_each(|x| *x /= vol);
     }
     Ok(())
+}
+
+thread_local! {
+    /// Per-thread accumulator of one element's volume residual (grown once,
+    /// then reused: no allocation in the right-hand side after the first).
+    static VOLUME_SCRATCH: std::cell::RefCell<Vec<f64>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Adds to `out` (one per element) the element mean of the volume residual
+/// $|\nabla\cdot\mathbf F(\mathbf u_h) - \nabla\cdot I_N\mathbf F(\mathbf u_h)|$
+/// (see the module documentation): the exact divergence of the flux of the
+/// polynomial state, $\frac1J\sum_k \frac{\partial\tilde{\mathbf F}_k}{\partial\mathbf u}
+/// \partial_{\xi_k}\mathbf u$ by forward-mode dual numbers, against the
+/// strong collocation divergence $\frac1J\sum_k \partial_{\xi_k} I_N\tilde{\mathbf F}_k$
+/// of the DGSEM, $\tilde{\mathbf F}_k = J\mathbf a^k\cdot\mathbf F$, by the LGL
+/// quadrature with the element volumes `volume`. Both derivatives are taken
+/// of differences to the node's own value, so a constant state gives zero.
+pub(super) fn add_volume_residual<const D: usize, const NV: usize, L: ConservationLaw<D, NV>>(
+    law: &L,
+    space: &DgSpace<D>,
+    u: &[[f64; NV]],
+    volume: &[f64],
+    t: f64,
+    out: &mut [[f64; NV]],
+) -> Result<(), DgError> {
+    use num_dual::Dual64;
+    let ops = space.operators();
+    let (n, nn) = (ops.n(), space.nodes_per_element());
+    let (dm, w) = (ops.d(), ops.weights());
+    let g = &space.geometry;
+    crate::dg::parabolic::for_each_chunk(space.parallelism, out, 1, |e, r| {
+        let base = e * nn;
+        let (ue, metric) = (&u[base..base + nn], &g.metric[base..base + nn]);
+        VOLUME_SCRATCH.with_borrow_mut(|scratch| {
+            // The contravariant fluxes F̃_k of every node, node-major.
+            scratch.clear();
+            scratch.resize(nn * D * NV, 0.0);
+            let (flux, _) = scratch.as_chunks_mut::<NV>();
+            for m in 0..nn {
+                for k in 0..D {
+                    flux[m * D + k] = law.flux(&ue[m], &metric[m][k]);
+                }
+            }
+            let mut sum = [0.0; NV];
+            let mut result = Ok(());
+            super::for_each_tensor_node::<D>(n, |m, idx| {
+                // Both derivatives of differences to the node's own value (the
+                // rows of D sum to zero), so a constant state has exactly none.
+                let (mut exact, mut collocated) = ([0.0; NV], [0.0; NV]);
+                let mut stride = 1;
+                for (k, &mk) in idx.iter().enumerate().take(D) {
+                    let line = m - mk * stride;
+                    let (mut du, mut df) = ([0.0; NV], [0.0; NV]);
+                    for j in 0..n {
+                        let (dij, node) = (dm.get(mk, j), line + j * stride);
+                        for c in 0..NV {
+                            du[c] += dij * (ue[node][c] - ue[m][c]);
+                            df[c] += dij * (flux[node * D + k][c] - flux[m * D + k][c]);
+                        }
+                    }
+                    let ud: [Dual64; NV] = std::array::from_fn(|c| Dual64::new(ue[m][c], du[c]));
+                    let nd: [Dual64; D] = std::array::from_fn(|d| Dual64::from(metric[m][k][d]));
+                    let f = law.flux(&ud, &nd);
+                    for c in 0..NV {
+                        exact[c] += f[c].eps;
+                        collocated[c] += df[c];
+                    }
+                    stride *= n;
+                }
+                let weight: f64 = idx.iter().take(D).map(|&k| w[k]).product();
+                for c in 0..NV {
+                    // w_i J_i |R_i| with R_i = (exact − collocated) / J_i.
+                    let v = weight * (exact[c] - collocated[c]).abs();
+                    if !v.is_finite() && result.is_ok() {
+                        result = Err(m);
+                    }
+                    sum[c] += v;
+                }
+            });
+            match result {
+                Ok(()) => {
+                    for c in 0..NV {
+                        r[0][c] += sum[c] / volume[e];
+                    }
+                    Ok(())
+                }
+                Err(m) => Err(space.state_error(t, e, m, &ue[m], "no finite volume residual".into())),
+            }
+        })
+    })
 }

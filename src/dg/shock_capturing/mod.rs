@@ -44,7 +44,7 @@ pub use artificial_viscosity::{
     ArtificialViscosity, ConservedDiffusion, ElementData, ElementViscosity, FixedViscosity, SENSOR_FLOOR,
     ViscosityFields, ViscositySensor,
 };
-pub use hartmann::{HARTMANN_CAP_SCALE, HARTMANN_CONSTANT, HARTMANN_EXPONENT, HartmannResidual};
+pub use hartmann::{HARTMANN_CAP_SCALE, HARTMANN_CONSTANT, HARTMANN_EXPONENT, HARTMANN_ROUND_OFF, HartmannResidual};
 pub use indicator::{
     BlendingIndicator, Component, Density, DensityTimesPressure, FixedBlending, HennemannGassner, IndicatorVariable,
     Pressure, SHARPNESS, THRESHOLD_A, THRESHOLD_C, modal_energy,

@@ -28,6 +28,7 @@
 
 use super::MeshSpec;
 use super::dg_scalar::{integrate_ck45, mean_element_size, reduced_dt};
+use super::shock_capturing::{ViscosityModel, hartmann_from_state};
 use kinspray::dg::shock_capturing::{
     ArtificialViscosity, Density, DensityTimesPressure, HennemannGassner, PerssonPeraire, SubcellBlending,
 };
@@ -90,6 +91,10 @@ pub enum EulerForm {
     /// The weak form with the Persson–Peraire artificial viscosity on ρ
     /// (defaults, BR1): a smooth flow should not switch it on either.
     Viscosity,
+    /// The weak form with Hartmann's residual-based viscosity (defaults,
+    /// BR1, scales from the initial state, the mesh's extent as the
+    /// reference length): it is on everywhere, but vanishes as $h^{N+2-\beta}$.
+    Hartmann,
 }
 
 impl EulerForm {
@@ -100,6 +105,7 @@ impl EulerForm {
             EulerForm::SplitRanocha => "split-Ranocha/HLLC",
             EulerForm::Blended => "blend(split-Ranocha, FV-HLLC, HG rho*p)/HLLC",
             EulerForm::Viscosity => "weak/HLLC + AV(Persson-Peraire rho)",
+            EulerForm::Hartmann => "weak/HLLC + AV(Hartmann residual)",
         }
     }
 }
@@ -206,13 +212,20 @@ where
     macro_rules! go {
         ($sol:expr, $source:expr) => {
             match form {
-                EulerForm::Weak | EulerForm::Viscosity => run_with(
+                EulerForm::Weak | EulerForm::Viscosity | EulerForm::Hartmann => run_with(
                     mesh,
                     law,
                     Hllc::default(),
                     WeakForm,
                     $sol,
-                    ($source, form == EulerForm::Viscosity),
+                    (
+                        $source,
+                        match form {
+                            EulerForm::Viscosity => Some(ViscosityModel::PerssonPeraire),
+                            EulerForm::Hartmann => Some(ViscosityModel::Hartmann),
+                            _ => None,
+                        },
+                    ),
                     degree,
                     case.t_end(),
                     h,
@@ -228,7 +241,7 @@ where
                         HennemannGassner::new(DensityTimesPressure),
                     ),
                     $sol,
-                    ($source, false),
+                    ($source, None),
                     degree,
                     case.t_end(),
                     h,
@@ -240,7 +253,7 @@ where
                     Hllc::default(),
                     FluxDifferencing(Ranocha),
                     $sol,
-                    ($source, false),
+                    ($source, None),
                     degree,
                     case.t_end(),
                     h,
@@ -287,7 +300,7 @@ fn run_with<const D: usize, const NV: usize, F, V, S>(
     flux: F,
     volume: V,
     sol: S,
-    (with_source, viscosity): (bool, bool),
+    (with_source, viscosity): (bool, Option<ViscosityModel>),
     degree: usize,
     t_end: f64,
     h: f64,
@@ -305,14 +318,31 @@ where
         Dirichlet(move |x: &[f64; D], t: f64| s.at(x, t))
     });
     let mut dg = Dg::new(mesh, law, flux, volume, bcs.clone(), DgParams { degree, ..Default::default() })?;
-    if viscosity {
-        let term = ArtificialViscosity::new(dg.space(), law, PerssonPeraire::new(Density), ViscousScheme::Br1, bcs)?;
-        dg = dg.with_operator(term);
+    let u0 = dg.project(|x| sol.at(x, 0.0));
+    match viscosity {
+        Some(ViscosityModel::PerssonPeraire) => {
+            let term =
+                ArtificialViscosity::new(dg.space(), law, PerssonPeraire::new(Density), ViscousScheme::Br1, bcs)?;
+            dg = dg.with_operator(term);
+        }
+        Some(ViscosityModel::Hartmann) => {
+            let x = dg.space().node_coordinates();
+            let extent = (0..D)
+                .map(|d| {
+                    let (lo, hi) =
+                        x.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p[d]), b.max(p[d])));
+                    hi - lo
+                })
+                .fold(0.0, f64::max);
+            let sensor = hartmann_from_state(&law, &u0, extent)?;
+            let term = ArtificialViscosity::new(dg.space(), law, sensor, ViscousScheme::Br1, bcs)?;
+            dg = dg.with_operator(term);
+        }
+        None => {}
     }
     if with_source {
         dg = dg.with_source(ManufacturedSource { law, solution: sol.clone() });
     }
-    let u0 = dg.project(|x| sol.at(x, 0.0));
     let dt = reduced_dt(dg.max_dt(&u0, 0.0, 0.5)?, degree, h, h0);
     let y = integrate_ck45(&mut dg, &u0, t_end, dt)?;
     let (u, _) = y.as_chunks::<NV>();

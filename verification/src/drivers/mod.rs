@@ -35,7 +35,10 @@ pub use ns_exact::{
 };
 pub use rk_order::{RkMethod, default_steps, rk_convergence, rk_stability_interval};
 pub use sedov::{SEDOV_ENERGY, SEDOV_RADIUS, SedovRun, run_sedov};
-pub use shock_capturing::{CaptureScheme, CapturedTubeRun, capture_courant, extreme_cases, run_captured_tube};
+pub use shock_capturing::{
+    CaptureScheme, CapturedTubeRun, ViscosityModel, capture_courant, extreme_cases, hartmann_from_state,
+    run_captured_tube,
+};
 pub use shock_tubes::{
     KNOWN_FAILURES, ShockTubeRun, ShockTubeStudy, TubeFlux, run_shock_tube, shock_tube_required_order, shock_tube_study,
 };

@@ -154,14 +154,19 @@ pub fn becker_errors(degree: usize, scheme: ViscousScheme, cells: usize) -> Resu
     Ok(([e.l2[0], e.l2[1], e.l2[2]], e.linf[0]))
 }
 
-/// Becker's shock with the Persson–Peraire artificial viscosity added (on ρ,
-/// defaults, BR1, the exact profile as boundary data) on `cells` elements
+/// Becker's shock with the artificial viscosity `model` added (defaults,
+/// BR1, the exact profile as boundary data; Hartmann's scales from the
+/// initial state and the domain length 4 as $\ell$) on `cells` elements
 /// of degree `degree`, run as [`becker_errors`]: the largest ratio of the
 /// artificial to the physical kinematic viscosity, $\max_i \varepsilon_i
 /// \rho_i/\mu$, over the initial and the final state, and the L2 errors at
 /// $t = 0.5$.
-pub fn becker_viscosity_ratio(degree: usize, cells: usize) -> Result<(f64, [f64; 3]), DgError> {
-    use kinspray::dg::shock_capturing::{ArtificialViscosity, Density, PerssonPeraire};
+pub fn becker_viscosity_ratio(
+    degree: usize,
+    cells: usize,
+    model: super::ViscosityModel,
+) -> Result<(f64, [f64; 3]), DgError> {
+    use kinspray::dg::shock_capturing::{ArtificialViscosity, Density, PerssonPeraire, ViscositySensor};
     let gas = becker_gas();
     let mu = 0.75 * 0.225;
     let m = CartesianMesh::<1>::new([-2.0], [2.0], [cells], [false]).build()?;
@@ -171,20 +176,43 @@ pub fn becker_viscosity_ratio(degree: usize, cells: usize) -> Result<(f64, [f64;
     let bcs = BoundaryConditions::new().with_all(m.boundary_tags(), || Dirichlet(becker));
     let hyp = HyperbolicOperator::new(&space, *ns.euler(), Hllc::default(), WeakForm, bcs.clone())?;
     let par = ParabolicOperator::new(&space, ns, ViscousScheme::Br1, bcs.clone())?;
-    let av =
-        || ArtificialViscosity::new(&space, *ns.euler(), PerssonPeraire::new(Density), ViscousScheme::Br1, bcs.clone());
-    let probe = av()?;
-    let mut semi = Semidiscretization::from_operator(space.clone(), hyp).with_operator(par).with_operator(av()?);
-    let ratio = |u: &[[f64; 3]]| -> Result<f64, DgError> {
-        let f = probe.fields(&space, u, 0.0)?;
-        Ok(f.viscosity.iter().zip(u).map(|(e, s)| e * s[0] / mu).fold(0.0, f64::max))
-    };
-    let u0 = semi.project(|x| becker(x, 0.0));
-    let dt = semi.max_dt(&u0, 0.0, 0.5)?;
-    let y = integrate_ck45(&mut semi, &u0, 0.5, dt)?;
-    let (u, _) = y.as_chunks::<3>();
-    let e = semi.space().errors(u, 0.5, becker)?;
-    Ok((ratio(&u0)?.max(ratio(u)?), [e.l2[0], e.l2[1], e.l2[2]]))
+    let u0 = space.project(|x| becker(x, 0.0));
+    let semi = Semidiscretization::from_operator(space.clone(), hyp).with_operator(par);
+    fn run<
+        S: ViscositySensor<1, 3, kinspray::equations::Euler<1>> + 'static,
+        H: kinspray::dg::SpatialOperator<1, 3>,
+    >(
+        semi: Semidiscretization<1, 3, H>,
+        term: impl Fn() -> Result<ArtificialViscosity<1, 3, kinspray::equations::Euler<1>, S>, DgError>,
+        u0: &[[f64; 3]],
+        mu: f64,
+    ) -> Result<(f64, [f64; 3]), DgError> {
+        let (probe, space) = (term()?, semi.space().clone());
+        let mut semi = semi.with_operator(term()?);
+        let ratio = |u: &[[f64; 3]]| -> Result<f64, DgError> {
+            let f = probe.fields(&space, u, 0.0)?;
+            Ok(f.viscosity.iter().zip(u).map(|(e, s)| e * s[0] / mu).fold(0.0, f64::max))
+        };
+        let dt = semi.max_dt(u0, 0.0, 0.5)?;
+        let y = integrate_ck45(&mut semi, u0, 0.5, dt)?;
+        let (u, _) = y.as_chunks::<3>();
+        let e = semi.space().errors(u, 0.5, becker)?;
+        Ok((ratio(u0)?.max(ratio(u)?), [e.l2[0], e.l2[1], e.l2[2]]))
+    }
+    let euler = *ns.euler();
+    match model {
+        super::ViscosityModel::PerssonPeraire => run(
+            semi,
+            || ArtificialViscosity::new(&space, euler, PerssonPeraire::new(Density), ViscousScheme::Br1, bcs.clone()),
+            &u0,
+            mu,
+        ),
+        super::ViscosityModel::Hartmann => {
+            let sensor = super::hartmann_from_state(&euler, &u0, 4.0)?;
+            let term = || ArtificialViscosity::new(&space, euler, sensor.clone(), ViscousScheme::Br1, bcs.clone());
+            run(semi, term, &u0, mu)
+        }
+    }
 }
 
 /// The channel flow's discrete steady state on `cells` elements across the

@@ -12,7 +12,10 @@
 //! * `weak-zs`: the weak form with the Rusanov flux and the Zhang–Shu limiter;
 //! * `av`: the weak form, HLLC, with the Persson–Peraire artificial
 //!   viscosity on ρ (defaults of [`PerssonPeraire`], BR1);
-//! * `av-zs`: `av` with the Rusanov flux and the Zhang–Shu limiter.
+//! * `av-zs`: `av` with the Rusanov flux and the Zhang–Shu limiter;
+//! * `av-hr`: the weak form, HLLC, with Hartmann's residual-based viscosity
+//!   ([`HartmannResidual`], defaults, BR1), its scales from the initial
+//!   state ([`hartmann_from_state`]) and the domain length as $\ell$.
 //!
 //! The limited schemes use Rusanov because its dissipation speed is the
 //! nodal $|v| + c$ of `max_dt`, for which the Zhang–Shu mean-positivity
@@ -44,8 +47,8 @@
 //! DG error (time, element, node, state) as its failure.
 
 use kinspray::dg::shock_capturing::{
-    ArtificialViscosity, Density, DensityTimesPressure, HennemannGassner, PerssonPeraire, SubcellBlending,
-    ZhangShuLimiter,
+    ArtificialViscosity, Density, DensityTimesPressure, HartmannResidual, HennemannGassner, PerssonPeraire,
+    SubcellBlending, ViscositySensor, ZhangShuLimiter,
 };
 use kinspray::dg::{
     BoundaryConditions, Dg, DgError, DgParams, DgSpace, Dirichlet, FluxDifferencing, ViscousScheme, VolumeIntegral,
@@ -77,11 +80,54 @@ pub enum CaptureScheme {
     Viscosity,
     /// `Viscosity` with the Zhang–Shu limiter.
     ViscosityZhangShu,
+    /// The weak form with Hartmann's residual-based artificial viscosity.
+    Hartmann,
+}
+
+/// The artificial viscosity of a scheme.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ViscosityModel {
+    /// [`PerssonPeraire`] on ρ, defaults.
+    PerssonPeraire,
+    /// [`HartmannResidual`], defaults, scales from the initial state ([`hartmann_from_state`]).
+    Hartmann,
+}
+
+/// Hartmann's viscosity (defaults) with the reference scales of the state
+/// `u`: $q = (\rho_r, \rho_r c_r, \dots, \rho_r c_r^2)$ with $\rho_r$ the
+/// largest density and $c_r$ the largest $|\mathbf v| + c$ over the nodes,
+/// and the reference length `length` (m, the domain's extent).
+pub fn hartmann_from_state<const D: usize, const NV: usize>(
+    law: &Euler<D>,
+    u: &[[f64; NV]],
+    length: f64,
+) -> Result<HartmannResidual<NV>, DgError>
+where
+    Euler<D>: kinspray::equations::ConservationLaw<D, NV>,
+{
+    let (mut rho, mut c) = (0.0f64, 0.0f64);
+    for s in u {
+        let p = law.pressure(s);
+        let speed = (1..=D).map(|d| s[d] * s[d]).sum::<f64>().sqrt() / s[0] + (law.gamma() * p / s[0]).sqrt();
+        (rho, c) = (rho.max(s[0]), c.max(speed));
+    }
+    HartmannResidual::new(
+        length,
+        std::array::from_fn(|i| {
+            rho * c.powi(if i == 0 {
+                0
+            } else if i + 1 == NV {
+                2
+            } else {
+                1
+            })
+        }),
+    )
 }
 
 impl CaptureScheme {
     /// Every scheme.
-    pub const ALL: [CaptureScheme; 7] = [
+    pub const ALL: [CaptureScheme; 8] = [
         CaptureScheme::Weak,
         CaptureScheme::Split,
         CaptureScheme::Blend,
@@ -89,6 +135,7 @@ impl CaptureScheme {
         CaptureScheme::WeakZhangShu,
         CaptureScheme::Viscosity,
         CaptureScheme::ViscosityZhangShu,
+        CaptureScheme::Hartmann,
     ];
 
     /// Name for reports.
@@ -101,6 +148,7 @@ impl CaptureScheme {
             CaptureScheme::WeakZhangShu => "weak-zs",
             CaptureScheme::Viscosity => "av",
             CaptureScheme::ViscosityZhangShu => "av-zs",
+            CaptureScheme::Hartmann => "av-hr",
         }
     }
 
@@ -266,25 +314,26 @@ pub(crate) fn evolve_scheme(
 ) -> Result<(DgSpace<1>, Vec<[f64; 3]>, f64), String> {
     let hg = || HennemannGassner::new(DensityTimesPressure);
     let split = FluxDifferencing(Ranocha);
+    let (pp, hr) = (Some(ViscosityModel::PerssonPeraire), Some(ViscosityModel::Hartmann));
     match scheme {
-        CaptureScheme::Weak => evolve(problem, Hllc::default(), WeakForm, false, false, run),
-        CaptureScheme::Split => evolve(problem, Hllc::default(), split, false, false, run),
+        CaptureScheme::Weak => evolve(problem, Hllc::default(), WeakForm, false, None, run),
+        CaptureScheme::Split => evolve(problem, Hllc::default(), split, false, None, run),
         CaptureScheme::Blend => {
-            evolve(problem, Hllc::default(), SubcellBlending::new(split, Hllc::default(), hg()), false, false, run)
+            evolve(problem, Hllc::default(), SubcellBlending::new(split, Hllc::default(), hg()), false, None, run)
         }
         CaptureScheme::BlendZhangShu => {
-            evolve(problem, Rusanov, SubcellBlending::new(split, Rusanov, hg()), true, false, run)
+            evolve(problem, Rusanov, SubcellBlending::new(split, Rusanov, hg()), true, None, run)
         }
-        CaptureScheme::WeakZhangShu => evolve(problem, Rusanov, WeakForm, true, false, run),
-        CaptureScheme::Viscosity => evolve(problem, Hllc::default(), WeakForm, false, true, run),
-        CaptureScheme::ViscosityZhangShu => evolve(problem, Rusanov, WeakForm, true, true, run),
+        CaptureScheme::WeakZhangShu => evolve(problem, Rusanov, WeakForm, true, None, run),
+        CaptureScheme::Viscosity => evolve(problem, Hllc::default(), WeakForm, false, pp, run),
+        CaptureScheme::ViscosityZhangShu => evolve(problem, Rusanov, WeakForm, true, pp, run),
+        CaptureScheme::Hartmann => evolve(problem, Hllc::default(), WeakForm, false, hr, run),
     }
 }
 
 /// Runs `problem` on `run.elements` elements at `run.degree` (its boundary
 /// data imposed as Dirichlet states at both ends, SSP RK3 at [`capture_courant`], [`limited_step`] with retries when
-/// `zhang_shu`, the Persson–Peraire artificial viscosity added when
-/// `viscosity`), recording steps, retries, positivity and the flagged
+/// `zhang_shu`, the artificial viscosity `viscosity` added), recording steps, retries, positivity and the flagged
 /// elements (α > 0, or ε > 0 with the viscosity) in `run`; the space, the
 /// final state and the final time.
 pub(crate) fn evolve<F: NumericalFlux<1, 3, Euler<1>>, V: VolumeIntegral<1, 3, Euler<1>>>(
@@ -292,7 +341,7 @@ pub(crate) fn evolve<F: NumericalFlux<1, 3, Euler<1>>, V: VolumeIntegral<1, 3, E
     surface: F,
     volume: V,
     zhang_shu: bool,
-    viscosity: bool,
+    viscosity: Option<ViscosityModel>,
     run: &mut CapturedTubeRun,
 ) -> Result<(DgSpace<1>, Vec<[f64; 3]>, f64), String> {
     let gas = IdealGas::new(problem.gamma, kinspray::gas::R_AIR).map_err(|e| e.to_string())?;
@@ -310,21 +359,26 @@ pub(crate) fn evolve<F: NumericalFlux<1, 3, Euler<1>>, V: VolumeIntegral<1, 3, E
     });
     let params = DgParams { degree: run.degree, parallelism: kinspray::dg::Parallelism::Serial };
     let mut dg = Dg::new(&mesh, law, surface, volume, bcs.clone(), params).map_err(|e| e.to_string())?;
-    let sensor = PerssonPeraire::new(Density);
-    let av = |space: &DgSpace<1>| {
-        ArtificialViscosity::new(space, law, sensor.clone(), ViscousScheme::Br1, bcs.clone()).map_err(|e| e.to_string())
-    };
-    if viscosity {
-        let term = av(dg.space())?;
-        dg = dg.with_operator(term);
-    }
-    if zhang_shu {
-        dg = dg.with_limiter(ZhangShuLimiter::new(law));
-    }
     let mut u = dg.project(|x| {
         let s = (problem.init)(x[0]);
         law.conservative(&Primitive { density: s.0, velocity: [s.1], pressure: s.2 })
     });
+    let hartmann = hartmann_from_state(&law, &u, problem.domain.1 - problem.domain.0).map_err(|e| e.to_string())?;
+    let pp = PerssonPeraire::new(Density);
+    match viscosity {
+        Some(ViscosityModel::PerssonPeraire) => {
+            let term = viscosity_term(dg.space(), law, pp.clone(), &bcs)?;
+            dg = dg.with_operator(term);
+        }
+        Some(ViscosityModel::Hartmann) => {
+            let term = viscosity_term(dg.space(), law, hartmann.clone(), &bcs)?;
+            dg = dg.with_operator(term);
+        }
+        None => {}
+    }
+    if zhang_shu {
+        dg = dg.with_limiter(ZhangShuLimiter::new(law));
+    }
     let track = |u: &[[f64; 3]], run: &mut CapturedTubeRun| {
         for c in u {
             run.min_density = run.min_density.min(c[0]);
@@ -338,8 +392,24 @@ pub(crate) fn evolve<F: NumericalFlux<1, 3, Euler<1>>, V: VolumeIntegral<1, 3, E
     let mut t = 0.0;
     let mut start = u.clone();
     while t < t_end {
-        let dt = (courant * dg.max_dt(&u, t, 1.0).map_err(|e| e.to_string())?).min(t_end - t);
-        let dt = limited_step(&mut rk, &mut dg, t, (&mut u, &mut start), dt, zhang_shu, &mut run.retries)?;
+        let mut dt = (courant * dg.max_dt(&u, t, 1.0).map_err(|e| e.to_string())?).min(t_end - t);
+        let mut redone = 0;
+        let dt = loop {
+            let retry = zhang_shu || viscosity == Some(ViscosityModel::Hartmann);
+            let taken = limited_step(&mut rk, &mut dg, t, (&mut u, &mut start), dt, retry, &mut run.retries)?;
+            if viscosity != Some(ViscosityModel::Hartmann) || redone == MAX_HALVINGS {
+                break taken;
+            }
+            // A residual viscosity can switch on within the step (a jump of a
+            // linear field inside an element has no residual until the faces
+            // jump): redo a step longer than its end state allows.
+            let limit = courant * dg.max_dt(&u, t + taken, 1.0).map_err(|e| e.to_string())?;
+            if taken <= limit * (1.0 + 1e-9) {
+                break taken;
+            }
+            u.copy_from_slice(&start);
+            (dt, redone, run.retries) = (limit, redone + 1, run.retries + 1);
+        };
         t += dt;
         run.steps += 1;
         track(&u, run);
@@ -351,13 +421,29 @@ pub(crate) fn evolve<F: NumericalFlux<1, 3, Euler<1>>, V: VolumeIntegral<1, 3, E
     let mut du = vec![[0.0; 3]; u.len()];
     dg.rhs(&u, t, &mut du).map_err(|e| e.to_string())?;
     let cache = dg.first_operator().volume_cache();
-    run.flagged_elements = if viscosity {
-        let f = av(dg.space())?.fields(dg.space(), &u, t).map_err(|e| e.to_string())?;
-        f.element_viscosity.iter().filter(|&&v| v > 0.0).count()
-    } else {
-        cache.chunks(2).filter(|c| c[0] > 0.0).count()
+    let flagged =
+        |f: kinspray::dg::shock_capturing::ViscosityFields| f.element_viscosity.iter().filter(|&&v| v > 0.0).count();
+    let fields = |e: DgError| e.to_string();
+    run.flagged_elements = match viscosity {
+        Some(ViscosityModel::PerssonPeraire) => {
+            flagged(viscosity_term(dg.space(), law, pp, &bcs)?.fields(dg.space(), &u, t).map_err(fields)?)
+        }
+        Some(ViscosityModel::Hartmann) => {
+            flagged(viscosity_term(dg.space(), law, hartmann, &bcs)?.fields(dg.space(), &u, t).map_err(fields)?)
+        }
+        None => cache.chunks(2).filter(|c| c[0] > 0.0).count(),
     };
     Ok((dg.space().clone(), u, t))
+}
+
+/// The artificial-viscosity term of `sensor` on `space` (BR1, the boundary conditions `bcs`).
+fn viscosity_term<S: ViscositySensor<1, 3, Euler<1>>>(
+    space: &DgSpace<1>,
+    law: Euler<1>,
+    sensor: S,
+    bcs: &BoundaryConditions<1, 3>,
+) -> Result<ArtificialViscosity<1, 3, Euler<1>, S>, String> {
+    ArtificialViscosity::new(space, law, sensor, ViscousScheme::Br1, bcs.clone()).map_err(|e| e.to_string())
 }
 
 fn integrate(case: &ShockTube, scheme: CaptureScheme, run: &mut CapturedTubeRun) -> Result<(), String> {

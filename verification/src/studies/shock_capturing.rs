@@ -4,8 +4,8 @@
 use super::{bounded, vortex_levels};
 use crate::drivers::{
     CaptureScheme, CapturedTubeRun, EulerCase, EulerForm, SEDOV_ENERGY, SEDOV_RADIUS, SHU_OSHER_REFERENCE_DOFS,
-    ShuOsherRun, becker_errors, becker_viscosity_ratio, capture_courant, euler_convergence, extreme_cases,
-    run_captured_tube, run_sedov, run_shu_osher, shock_tube_cases, shu_osher_reference,
+    ShuOsherRun, ViscosityModel, becker_errors, becker_viscosity_ratio, capture_courant, euler_convergence,
+    extreme_cases, run_captured_tube, run_sedov, run_shu_osher, shock_tube_cases, shu_osher_reference,
 };
 use crate::study::{ExtraPlot, Study, StudyOutput, Tier};
 use kinspray::dg::ViscousScheme;
@@ -40,7 +40,7 @@ pub const FULL_DOFS: [usize; 5] = [120, 240, 480, 960, 1920];
 pub const SEDOV_TOLERANCE_16: f64 = 0.035;
 
 /// Smallest least-squares L1 density order (finest three) required of
-/// `blend-zs`, `av` and `av-zs` where they finish: 0.5 (a contact smeared
+/// `blend-zs`, `av`, `av-zs` and `av-hr` where they finish: 0.5 (a contact smeared
 /// over $O(h^{1/2})$ by first-order subcells is the worst case).
 pub const REQUIRED_DENSITY_ORDER: f64 = 0.5;
 
@@ -55,6 +55,7 @@ fn shock_capturing(quick: bool) -> Result<StudyOutput, String> {
                 CaptureScheme::BlendZhangShu,
                 CaptureScheme::Viscosity,
                 CaptureScheme::ViscosityZhangShu,
+                CaptureScheme::Hartmann,
             ],
             vec![3],
             vec![240, 480, 960],
@@ -146,7 +147,10 @@ fn shock_capturing(quick: bool) -> Result<StudyOutput, String> {
             }
             if matches!(
                 scheme,
-                CaptureScheme::BlendZhangShu | CaptureScheme::Viscosity | CaptureScheme::ViscosityZhangShu
+                CaptureScheme::BlendZhangShu
+                    | CaptureScheme::Viscosity
+                    | CaptureScheme::ViscosityZhangShu
+                    | CaptureScheme::Hartmann
             ) {
                 let r = ConvergenceResult::new(
                     "shock-capturing",
@@ -319,6 +323,11 @@ fn shock_capturing(quick: bool) -> Result<StudyOutput, String> {
         for (form, scheme, what) in [
             (EulerForm::Blended, "blend", "split form with the blending as above"),
             (EulerForm::Viscosity, "av", "weak form with the Persson–Peraire viscosity on ρ (defaults)"),
+            (
+                EulerForm::Hartmann,
+                "av-hr",
+                "weak form with Hartmann's residual viscosity (defaults; on everywhere, vanishing as h^(N+2-β))",
+            ),
         ] {
             let vortex = euler_convergence::<2, 4>(EulerCase::Vortex, form, 3, &mesh).map_err(|e| e.to_string())?;
             let _ = writeln!(
@@ -345,25 +354,26 @@ fn shock_capturing(quick: bool) -> Result<StudyOutput, String> {
     let _ = writeln!(
         md,
         "\n## Becker's viscous shock with the artificial viscosity (N = 3)\n\nThe `ns-exact` case (μ = 0.16875, \
-         shock thickness parameter l = 0.28125 on [−2, 2]) with the Persson–Peraire viscosity on ρ added (defaults): \
-         the largest ratio ε ρ/μ of the artificial to the physical kinematic viscosity over the initial and final \
-         states, and L2(ρ) at t = 0.5 with and without it.\n\n| elements | h/l | ε ρ/μ max | L2 ρ with AV | L2 ρ without |\n\
-         |---:|---:|---:|---:|---:|"
+         shock thickness parameter l = 0.28125 on [−2, 2]) with the Persson–Peraire viscosity on ρ (`av`) or \
+         Hartmann's residual viscosity (`av-hr`) added (defaults): the largest ratio ε ρ/μ of the artificial to the \
+         physical kinematic viscosity over the initial and final states, and L2(ρ) at t = 0.5 with and without \
+         it.\n\n| scheme | elements | h/l | ε ρ/μ max | L2 ρ with AV | L2 ρ without |\n\
+         |---|---:|---:|---:|---:|---:|"
     );
-    for &cells in becker_cells {
-        let (ratio, e) = becker_viscosity_ratio(3, cells).map_err(|e| e.to_string())?;
-        let (plain, _) = becker_errors(3, ViscousScheme::Br1, cells).map_err(|e| e.to_string())?;
-        let _ = writeln!(
-            md,
-            "| {cells} | {:.2} | {ratio:.3e} | {:.3e} | {:.3e} |",
-            4.0 / cells as f64 / 0.28125,
-            e[0],
-            plain[0]
-        );
-        rows.push(
-            serde_json::json!({"kind": "smooth", "case": "becker", "scheme": "av", "degree": 3, "elements": cells,
-            "av_ratio": ratio, "l2_density": e[0], "l2_density_without": plain[0]}),
-        );
+    for (model, scheme) in [(ViscosityModel::PerssonPeraire, "av"), (ViscosityModel::Hartmann, "av-hr")] {
+        for &cells in becker_cells {
+            let (ratio, e) = becker_viscosity_ratio(3, cells, model).map_err(|e| e.to_string())?;
+            let (plain, _) = becker_errors(3, ViscousScheme::Br1, cells).map_err(|e| e.to_string())?;
+            let _ = writeln!(
+                md,
+                "| {scheme} | {cells} | {:.2} | {ratio:.3e} | {:.3e} | {:.3e} |",
+                4.0 / cells as f64 / 0.28125,
+                e[0],
+                plain[0]
+            );
+            rows.push(serde_json::json!({"kind": "smooth", "case": "becker", "scheme": scheme, "degree": 3,
+                "elements": cells, "av_ratio": ratio, "l2_density": e[0], "l2_density_without": plain[0]}));
+        }
     }
     let _ = writeln!(md, "\nCourant numbers (units of `max_dt`): {}.", {
         let v: Vec<String> = [1, 2, 3, 4].iter().map(|&p| format!("N = {p}: {:.3}", capture_courant(p))).collect();
@@ -383,18 +393,22 @@ fn shorten(s: &str) -> String {
 }
 
 const INTRO: &str = "DG of degree N = 1–4 on the shock tubes of the `shock-tubes` study (Sod, Lax, Toro 1–5, \
-Leblanc) with seven schemes and SSP RK3 at Courant number min(0.4, 0.9/N): `weak` (plain weak form, HLLC), `split` \
+Leblanc) with eight schemes and SSP RK3 at Courant number min(0.4, 0.9/N): `weak` (plain weak form, HLLC), `split` \
 (flux differencing with Ranocha's entropy-conservative flux, HLLC), `blend` (`split` blended with the HLLC subcell \
 finite volume by the Hennemann et al. 2021 indicator on ρp, α_max = 0.5, α_min = 0.001, smoothing), `blend-zs` \
 (`blend` with Rusanov surface and subcell fluxes and the Zhang–Shu limiter: the positivity-preserving variant) and \
 `weak-zs` (the weak form, Rusanov, with the limiter alone), `av` (the weak form, HLLC, with the Persson–Peraire \
 artificial viscosity on ρ, defaults c0 = 3, κ = 1, ε0 = λh/N, BR1) and `av-zs` (`av` with Rusanov and the limiter; it \
-does not claim positivity: the viscous face fluxes change the element means outside the Zhang–Shu condition). The limited schemes use Rusanov because the Zhang–Shu \
+does not claim positivity: the viscous face fluxes change the element means outside the Zhang–Shu condition), `av-hr` \
+(the weak form, HLLC, with Hartmann's residual-based viscosity, defaults C = 1, β = 0.1, capped at λh/N, its scales from \
+the initial state's largest ρ and |v| + c and the domain length as reference length; it retries a failed step at half \
+the step like the limited schemes and redoes a step longer than its end state allows, because a residual viscosity \
+switches on within a step). The limited schemes use Rusanov because the Zhang–Shu \
 mean-positivity condition, Courant number 1/N in `max_dt` units, is proven for the Lax–Friedrichs flux in the nodal \
 wave speeds (HLL-type fluxes need 1/(2N) in their bounding speeds). The exact solution is imposed at both ends (Dirichlet). Errors are L1 norms by the LGL quadrature of the nodal errors at the final time, \
 by degrees of freedom (elements × (N + 1)); overshoot is the largest nodal density outside the exact range, relative \
-to that range; min ρ and min p are over every step; `flagged` counts the elements with α > 0 (ε > 0 for `av`, `av-zs`) at the final time. \
+to that range; min ρ and min p are over every step; `flagged` counts the elements with α > 0 (ε > 0 for `av`, `av-zs`, `av-hr`) at the final time. \
 A limited scheme whose stage goes bad (wave speeds outgrowing the step's) retries the step at half the step, \
 at most 10 times (`retries`). Requirements: every run of a scheme that claims positivity (`-zs`) finishes; \
-`blend-zs`, `av` and `av-zs` reach L1 density order ≥ 0.5 over the finest three resolutions where they finish; the other schemes are reported (the plain schemes are expected to fail on the strong cases: \
+`blend-zs`, `av`, `av-zs` and `av-hr` reach L1 density order ≥ 0.5 over the finest three resolutions where they finish; the other schemes are reported (the plain schemes are expected to fail on the strong cases: \
 that is what the capturing is for).";
