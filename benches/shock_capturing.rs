@@ -7,7 +7,10 @@
 //! the same for the split form (Ranocha); the weak form with the
 //! artificial viscosity added, (c) the Persson–Peraire sensor on smooth data
 //! (no viscosity: the sensor alone) and (d) a fixed viscosity everywhere (the
-//! sensor pass, the vertex maximum and the second-order term, BR1); and the Zhang–Shu limiter per call
+//! sensor pass, the vertex maximum and the second-order term, BR1), (e)
+//! Hartmann's residual viscosity on the same smooth data with the default
+//! floor (small but on everywhere) and (f) with a floor of 1e-4 (off: the
+//! residual pass alone); and the Zhang–Shu limiter per call
 //! on admissible data (the mean and bounds pass) and on data it must limit
 //! (one negative-pressure node per element), each including a 2 MB copy of
 //! the state to undo the limiting.
@@ -19,8 +22,8 @@
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use kinspray::dg::shock_capturing::{
-    ArtificialViscosity, Density, DensityTimesPressure, FixedBlending, FixedViscosity, HennemannGassner,
-    PerssonPeraire, SubcellBlending, ViscositySensor, ZhangShuLimiter,
+    ArtificialViscosity, Density, DensityTimesPressure, FixedBlending, FixedViscosity, HartmannResidual,
+    HennemannGassner, PerssonPeraire, SubcellBlending, ViscositySensor, ZhangShuLimiter,
 };
 use kinspray::dg::{
     BoundaryConditions, Dg, DgParams, DgSpace, FluxDifferencing, Parallelism, StageLimiter, ViscousScheme,
@@ -104,6 +107,12 @@ fn benches(c: &mut Criterion) {
         bench_rhs(&mut g, id("weak+blend-all-flagged-rusanov-fv"), &mesh, fv, params);
         bench_av(&mut g, id("weak+av-none"), &mesh, PerssonPeraire::new(Density), params);
         bench_av(&mut g, id("weak+av-all"), &mesh, FixedViscosity::new(1e-3).expect("viscosity"), params);
+        // Hartmann's residual viscosity on the same smooth data: with the default floor it is on (small)
+        // everywhere, so the second-order term runs; with a floor of 1e-4 it is off (the sensor alone).
+        let c = (1.4f64 * 1e5 / 1.2).sqrt() + 140.0;
+        let hr = HartmannResidual::new(2.0, [1.2, 1.2 * c, 1.2 * c, 1.2 * c * c]).expect("hartmann");
+        bench_av(&mut g, id("weak+av-hr"), &mesh, hr.clone(), params);
+        bench_av(&mut g, id("weak+av-hr-floor"), &mesh, hr.with_floor(1e-4).expect("floor"), params);
         let split = FluxDifferencing(Ranocha);
         bench_rhs(&mut g, id("split"), &mesh, split, params);
         bench_rhs(

@@ -157,6 +157,13 @@ fn in_smooth_flow_the_viscosity_vanishes_faster_than_the_error() {
         let rate = f.sensor.iter().copied().fold(0.0, f64::max);
         let eps = f.element_viscosity.iter().copied().fold(0.0, f64::max);
         assert!(rate > 0.0 && eps > 0.0, "{cells}: the evolved state has face jumps");
+        // A floor of 1e-4 of λh/N leaves this smooth flow without viscosity from 16 elements on
+        // (ε / (λh/N) = 1.2e-4, 8.9e-6, 6e-7 on 8, 16, 32).
+        let floored = HartmannResidual::new(1.0, air_scales()).unwrap().with_floor(1e-4).unwrap();
+        let av =
+            ArtificialViscosity::new(dg.space(), law, floored, ViscousScheme::Br1, BoundaryConditions::new()).unwrap();
+        let off = av.fields(dg.space(), u, end).unwrap().element_viscosity.iter().all(|&v| v == 0.0);
+        assert_eq!(off, cells >= 16, "{cells}");
         worst.push((rate, eps));
     }
     let order = |a: f64, b: f64| (a / b).log2();
@@ -278,6 +285,9 @@ fn bad_hartmann_settings_and_states_are_errors() {
     }
     for b in [-0.1, 0.5, 1.0, f64::NAN] {
         assert_eq!(field(ok().with_exponent(b).unwrap_err()), "exponent");
+    }
+    for f in [-0.1, 1.0, f64::NAN] {
+        assert_eq!(field(ok().with_floor(f).unwrap_err()), "floor");
     }
     for c in [0.0, -1.0, f64::NAN] {
         assert_eq!(field(ok().with_cap_scale(c).unwrap_err()), "cap_scale");

@@ -77,9 +77,10 @@ pub const HARTMANN_EXPONENT: f64 = 0.1;
 /// The default $c_{\max}$ of [`HartmannResidual`] (the cap $c_{\max}\lambda h/N$).
 pub const HARTMANN_CAP_SCALE: f64 = 1.0;
 
-/// A residual viscosity below this fraction of the first-order $\lambda_e
-/// h_e/N$ is round-off (the free-stream error of the metric terms, about
-/// 1e-13 relative on a Cartesian mesh) and gives none.
+/// The default floor of [`HartmannResidual`]: a residual viscosity below
+/// this fraction of the first-order $\lambda_e h_e/N$ is round-off (the
+/// free-stream error of the metric terms, about 1e-13 relative on a
+/// Cartesian mesh) and gives none.
 pub const HARTMANN_ROUND_OFF: f64 = 1e-10;
 
 /// Hartmann's residual-based viscosity (see the module documentation).
@@ -91,6 +92,7 @@ pub struct HartmannResidual<const NV: usize> {
     exponent: f64,
     cap_scale: f64,
     max_viscosity: f64,
+    floor: f64,
 }
 
 impl<const NV: usize> HartmannResidual<NV> {
@@ -113,6 +115,7 @@ impl<const NV: usize> HartmannResidual<NV> {
             exponent: HARTMANN_EXPONENT,
             cap_scale: HARTMANN_CAP_SCALE,
             max_viscosity: f64::INFINITY,
+            floor: HARTMANN_ROUND_OFF,
         })
     }
 
@@ -143,6 +146,24 @@ impl<const NV: usize> HartmannResidual<NV> {
     pub fn with_max_viscosity(mut self, eps: f64) -> Result<Self, DgError> {
         self.max_viscosity = positive_or_infinite("max_viscosity", eps)?;
         Ok(self)
+    }
+
+    /// The floor $f$: a residual viscosity below $f\lambda_e h_e/N$ is set to
+    /// zero (default [`HARTMANN_ROUND_OFF`]). Smooth nonlinear flow always
+    /// has some residual, so with the default the second-order term runs in
+    /// every element; a larger floor (1e-4, say) leaves smooth regions
+    /// without viscosity and saves its cost there. An error unless in $[0, 1)$.
+    pub fn with_floor(mut self, f: f64) -> Result<Self, DgError> {
+        if !(0.0..1.0).contains(&f) {
+            return Err(invalid("floor", format!("{f} must be in [0, 1)")));
+        }
+        self.floor = f;
+        Ok(self)
+    }
+
+    /// The floor $f$.
+    pub fn floor(&self) -> f64 {
+        self.floor
     }
 
     /// $(\ell, C_\varepsilon, \beta, c_{\max}, \varepsilon_{\max})$.
@@ -188,7 +209,7 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> ViscositySensor
             return Ok(ElementViscosity { sensor: rate, viscosity: 0.0 });
         }
         let first_order = max_wave_speed(law, u)? * size / degree as f64;
-        if eps < HARTMANN_ROUND_OFF * first_order {
+        if eps < self.floor * first_order {
             return Ok(ElementViscosity { sensor: rate, viscosity: 0.0 });
         }
         Ok(ElementViscosity { sensor: rate, viscosity: eps.min(self.cap_scale * first_order).min(self.max_viscosity) })
