@@ -101,6 +101,48 @@ fn the_interface_residual_of_a_step_is_the_upwind_flux_jump_per_volume() {
     assert!(cap < eps && (f.element_viscosity[0] - cap).abs() <= 1e-15 * cap, "{:?}", f.element_viscosity);
 }
 
+/// Non-affine elements: on perturbed 2-D meshes a free stream gets no
+/// viscosity (the metric identities' round-off is below the floor). The
+/// volume residual of a smooth nonlinear field (interpolated, so the faces
+/// do not jump) at N = 3 on 12², 24², 48² elements falls at order N on the
+/// Cartesian mesh and at order N − 1 on the perturbed one: on a bilinear
+/// element the contravariant flux $J\mathbf a^k\cdot\mathbf F$ has degree
+/// N + 1 along $\xi_k$, and its collocation error, differentiated and
+/// divided by $J \sim h^2$, is $O(h^{N-1})$ (the scheme's global error is
+/// still $O(h^{N+1})$). Tolerance 0.3 on each order. Measured: Cartesian
+/// 2.76, 2.95; perturbed 1.82, 1.73.
+#[test]
+fn the_volume_residual_converges_on_affine_and_perturbed_meshes() {
+    let two_pi = 2.0 * std::f64::consts::PI;
+    for perturbed in [false, true] {
+        let mut rates = Vec::new();
+        for cells in [12, 24, 48] {
+            let mut mesh = CartesianMesh::<2>::cube(0.0, 1.0, cells, true).build().unwrap();
+            if perturbed {
+                mesh.perturb(0.2, 11).unwrap();
+            }
+            let space = DgSpace::new(&mesh, DgParams { degree: 3, ..Default::default() }).unwrap();
+            let sensor = HartmannResidual::new(1.0, air_scales()).unwrap();
+            let bcs = BoundaryConditions::new();
+            let av = ArtificialViscosity::new(&space, euler::<2>(), sensor, ViscousScheme::Br1, bcs).unwrap();
+            let free = space.project(|_| state::<2, 4>(1.2, [300.0, -150.0], 1e5));
+            let f = av.fields(&space, &free, 0.0).unwrap();
+            assert!(f.element_viscosity.iter().all(|&v| v == 0.0), "{cells}: free stream");
+            let smooth = space.project(|x| {
+                let s = (two_pi * x[0]).sin() * (two_pi * x[1]).cos();
+                state::<2, 4>(1.2 + 0.3 * s, [100.0 * s, 50.0], 1e5 * (1.0 + 0.2 * s))
+            });
+            let f = av.fields(&space, &smooth, 0.0).unwrap();
+            rates.push(f.sensor.iter().copied().fold(0.0, f64::max));
+        }
+        let want = if perturbed { 2.0 } else { 3.0 };
+        for w in rates.windows(2) {
+            let order = (w[0] / w[1]).log2();
+            assert!(order >= want - 0.3, "perturbed {perturbed}: volume residual order {order} ({rates:?})");
+        }
+    }
+}
+
 /// The volume part: Burgers, N = 1, two periodic elements of h = 0.5 with a
 /// continuous tent (u = 1 → 3 → 1), so no face jump. The collocated flux
 /// I₁(u²/2) has the slope (u₁² − u₀²)/(2h), the exact divergence is u_i
@@ -198,9 +240,19 @@ fn a_jump_on_an_element_face_gets_viscosity_the_modal_sensor_misses() {
     for (e, &v) in f.element_viscosity.iter().enumerate() {
         assert_eq!(v > 0.0, (1..=4).contains(&e), "element {e}: {:?}", f.element_viscosity);
     }
-    // The viscosity is capped at the first-order λ h / N in the elements that see the jump.
-    let c = (1.4f64 * 1e5 / 0.125).sqrt();
-    assert!(f.element_viscosity.iter().all(|&v| v <= c * 0.125 / 3.0 * (1.0 + 1e-12)));
+    // Below the first-order λ h / N (largest sound speed √(1.4e5) = 374 m/s), and equal to a binding cap.
+    let cap = (1.4f64 * 1e5).sqrt() * 0.125 / 3.0;
+    assert!(f.element_viscosity.iter().all(|&v| v <= cap * (1.0 + 1e-12)), "{:?} vs {cap}", f.element_viscosity);
+    let tight = HartmannResidual::new(1.0, air_scales()).unwrap().with_cap_scale(1e-3).unwrap();
+    let av = ArtificialViscosity::new(&space, euler::<1>(), tight, ViscousScheme::Br1, bcs()).unwrap();
+    let g = av.fields(&space, &u, 0.0).unwrap();
+    let nn = space.nodes_per_element();
+    for e in 1..=4 {
+        let speed =
+            u[e * nn..(e + 1) * nn].iter().map(|s| (1.4 * euler::<1>().pressure(s) / s[0]).sqrt()).fold(0.0, f64::max);
+        let want = 1e-3 * speed * 0.125 / 3.0;
+        assert!((g.element_viscosity[e] - want).abs() <= 1e-12 * want, "{e}: {:?} vs {want}", g.element_viscosity);
+    }
 }
 
 /// SI units: the same flow in metres and in millimetres (lengths and speeds
@@ -317,6 +369,17 @@ fn bad_hartmann_settings_and_states_are_errors() {
     }
     assert!(call(&u[..3], ElementData::of_size(0.1)).unwrap_err().1.contains("3 states"));
     assert_eq!(call(&u, ElementData::of_size(0.1)).unwrap().viscosity, 0.0);
+    // Degree 0 has no residual viscosity.
+    let p0 = DgOperators::new(0).unwrap();
+    let r = <HartmannResidual<3> as ViscositySensor<1, 3, Euler<1>>>::element_viscosity(
+        &sensor,
+        &law,
+        &p0,
+        Dynamic(1),
+        &u[..1],
+        &ElementData::of_size(0.1),
+    );
+    assert!(r.unwrap_err().1.contains("degree"));
     // A NaN state is an error naming its time and element, not a viscosity.
     let mesh = CartesianMesh::<1>::cube(0.0, 1.0, 6, true).build().unwrap();
     let space = DgSpace::new(&mesh, DgParams { degree: 2, ..Default::default() }).unwrap();
@@ -326,6 +389,16 @@ fn bad_hartmann_settings_and_states_are_errors() {
     let mut du = vec![[0.0; 3]; u.len()];
     match av.apply(&space, &u, 2.5, &mut du, Accumulate::Overwrite).unwrap_err() {
         DgError::InvalidState { time, element, node, .. } => assert_eq!((time, element, node), (2.5, 3, 0)),
+        other => panic!("{other}"),
+    }
+    // At an interior node only the volume part sees it.
+    let mut u = space.project(|x| state::<1, 3>(1.0 + x[0], [0.0], 1e5));
+    u[3 * 3 + 1][2] = f64::NAN;
+    match av.apply(&space, &u, 2.5, &mut du, Accumulate::Overwrite).unwrap_err() {
+        DgError::InvalidState { time, element, node, reason, .. } => {
+            assert_eq!((time, element, node), (2.5, 3, 1), "{reason}");
+            assert!(reason.contains("volume residual"), "{reason}");
+        }
         other => panic!("{other}"),
     }
 }

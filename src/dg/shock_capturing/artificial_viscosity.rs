@@ -6,7 +6,7 @@
 //! **Per element.** A [`ViscositySensor`] gives each element $e$ a
 //! viscosity $\varepsilon_e$ from its nodal states, its length
 //! $h_e = |\Omega_e|^{1/D}$ and, for a sensor that asks for it, its
-//! interface residual ([`ElementData`]): [`super::PerssonPeraire`]'s modal
+//! residual ([`ElementData`]): [`super::PerssonPeraire`]'s modal
 //! sensor (Persson & Peraire, AIAA 2006-112), [`super::HartmannResidual`]'s
 //! residual-based viscosity (Hartmann & Houston, J. Comput. Phys. 183 (2002)
 //! 508), or a [`FixedViscosity`]; each module gives its formulas.
@@ -95,8 +95,8 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> DiffusiveLaw<D,
 pub struct ElementData<const NV: usize> {
     /// $h_e = |\Omega_e|^{1/D}$ (m).
     pub size: f64,
-    /// The element mean of the interface residual $|R_i|$ of each
-    /// conserved variable (its units per second; see
+    /// The element mean of the residual $|R_i|$ (volume and interface parts)
+    /// of each conserved variable (its units per second; see
     /// [`super::HartmannResidual`]); zero unless the sensor asks for it
     /// ([`ViscositySensor::uses_residual`]).
     pub residual: [f64; NV],
@@ -253,7 +253,7 @@ pub struct ViscosityFields {
 #[derive(Debug, Default)]
 struct Field<const NV: usize> {
     element: Vec<ElementViscosity>,
-    /// The interface residual per element (sensors that use it).
+    /// The residual per element (sensors that use it).
     residual: Vec<[f64; NV]>,
     corner: Vec<f64>,
     node: Vec<f64>,

@@ -11,8 +11,11 @@
 //! first-order smearing over about one cell.
 //!
 //! **The residual of the polynomial state.** $\mathbf R$ is evaluated for
-//! the DG state $\mathbf u_h$ with the scheme's own time derivative. In the
-//! collocated Gauss–Lobatto DGSEM that derivative is, node by node, minus
+//! the DG state $\mathbf u_h$ with the time derivative of a reference
+//! scheme, the strong-form collocated Gauss–Lobatto DGSEM with the local
+//! Lax–Friedrichs flux (a surrogate: a run with another surface flux or a
+//! flux-differencing volume term has a slightly different one). That
+//! derivative is, node by node, minus
 //! the strong divergence of the *interpolated* flux plus the lifted face
 //! terms, $\partial_t\mathbf u_i = -(\nabla\cdot I_N\mathbf F)_i -
 //! \frac{s_i}{J_i w_0}(\mathbf F^* - \mathbf F(\mathbf u_i))\cdot\mathbf n$
@@ -20,13 +23,14 @@
 //! $$\mathbf R_i = \big(\nabla\cdot\mathbf F(\mathbf u_h) - \nabla\cdot I_N\mathbf F(\mathbf u_h)\big)_i -
 //!   \text{lift}_i(\mathbf F^* - \mathbf F),$$
 //! a volume part (the collocation error of the flux: zero for a linear
-//! flux, $O(h^N)$ in smooth flow, $O([\mathbf u]/h)$ at a jump inside an
-//! element) and an interface part (the face mismatch). The exact divergence
+//! flux; in smooth flow $O(h^N)$ on affine elements and $O(h^{N-1})$ on
+//! bilinear ones, where $J\mathbf a^k\cdot\mathbf F$ has degree $N + 1$;
+//! $O([\mathbf u]/h)$ at a jump inside an element) and an interface part (the face mismatch). The exact divergence
 //! $\nabla\cdot\mathbf F(\mathbf u_h) = \frac1J\sum_k
 //! \frac{\partial\tilde{\mathbf F}_k}{\partial\mathbf u}\,\partial_{\xi_k}\mathbf u_h$,
 //! $\tilde{\mathbf F}_k = J\mathbf a^k\cdot\mathbf F$, is taken by
-//! forward-mode dual numbers. The element mean of $|R_i|$ is the sum of
-//! the two parts' means (the LGL quadrature in the volume,
+//! forward-mode dual numbers. The element mean of $|R_i|$ is taken as the
+//! sum of the two parts' means (an upper bound: they overlap at face nodes) (the LGL quadrature in the volume,
 //! $\frac{1}{|\Omega_e|}\sum_f\int_f |F^*_i - F_i(\mathbf u^-)\cdot\mathbf n|\,ds$
 //! on the faces), with the face flux the local Lax–Friedrichs
 //! $\mathbf F^* = \tfrac12(\mathbf F^- + \mathbf F^+)\cdot\mathbf n -
@@ -39,8 +43,9 @@
 //! small $\varepsilon$). Boundary faces are not counted: an element at a
 //! boundary is seen through its volume and interior faces. Unlike the
 //! modal sensor of [`super::PerssonPeraire`] it sees a jump that sits on an
-//! element face; like it, it is blind at the first stage to a jump of a
-//! *linear* field inside an element whose faces are continuous.
+//! element face; it is blind at the first stage to a jump across which the
+//! flux is linear (Sod's initial state, v = 0) inside an element whose faces
+//! are continuous.
 //!
 //! **SI units.** Hartmann's formula is written for non-dimensional
 //! variables. Here each component is divided by a reference scale $q_i$
@@ -79,8 +84,9 @@ pub const HARTMANN_CAP_SCALE: f64 = 1.0;
 
 /// The default floor of [`HartmannResidual`]: a residual viscosity below
 /// this fraction of the first-order $\lambda_e h_e/N$ is round-off (the
-/// free-stream error of the metric terms, about 1e-13 relative on a
-/// Cartesian mesh) and gives none.
+/// free-stream error of the metric terms: about 1e-13 relative where the
+/// metric varies at round-off between nodes, more on curved meshes) and
+/// gives none.
 pub const HARTMANN_ROUND_OFF: f64 = 1e-10;
 
 /// Hartmann's residual-based viscosity (see the module documentation).
@@ -196,10 +202,13 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> ViscositySensor
     ) -> Result<ElementViscosity, (usize, String)> {
         let u = element_states::<D, NV>(ops, u)?;
         let size = element.checked_size()?;
+        if ops.degree() == 0 {
+            return Err((0, "degree 0 has no residual viscosity (degree must be at least 1)".into()));
+        }
         let mut rate = 0.0;
         for (i, (r, q)) in element.residual.iter().zip(&self.scales).enumerate() {
             if !(*r >= 0.0 && r.is_finite()) {
-                return Err((0, format!("interface residual {r} of variable {i}")));
+                return Err((0, format!("residual {r} of variable {i}")));
             }
             rate += r / q;
         }
@@ -283,7 +292,10 @@ thread_local! {
 /// strong collocation divergence $\frac1J\sum_k \partial_{\xi_k} I_N\tilde{\mathbf F}_k$
 /// of the DGSEM, $\tilde{\mathbf F}_k = J\mathbf a^k\cdot\mathbf F$, by the LGL
 /// quadrature with the element volumes `volume`. Both derivatives are taken
-/// of differences to the node's own value, so a constant state gives zero.
+/// of differences to the node's own value, so a constant state on an affine
+/// element gives zero (on a curved one, the metric identities' round-off).
+/// After a failed parallel pass the serial rerun adds to elements already
+/// done; the result is then an error and the buffer is zeroed next call.
 pub(super) fn add_volume_residual<const D: usize, const NV: usize, L: ConservationLaw<D, NV>>(
     law: &L,
     space: &DgSpace<D>,
@@ -353,7 +365,11 @@ pub(super) fn add_volume_residual<const D: usize, const NV: usize, L: Conservati
                     }
                     Ok(())
                 }
-                Err(m) => Err(space.state_error(t, e, m, &ue[m], "no finite volume residual".into())),
+                Err(m) => {
+                    // Name the first node with a non-finite state (the residual spreads along lines).
+                    let bad = ue.iter().position(|s| s.iter().any(|v| !v.is_finite())).unwrap_or(m);
+                    Err(space.state_error(t, e, bad, &ue[bad], "no finite volume residual".into()))
+                }
             }
         })
     })

@@ -109,6 +109,10 @@ where
     for s in u {
         let p = law.pressure(s);
         let speed = (1..=D).map(|d| s[d] * s[d]).sum::<f64>().sqrt() / s[0] + (law.gamma() * p / s[0]).sqrt();
+        if !(speed.is_finite() && s[0] > 0.0) {
+            let reason = format!("state {s:?} has no finite density and sound speed for the scales");
+            return Err(DgError::InvalidParameter { field: "u", reason });
+        }
         (rho, c) = (rho.max(s[0]), c.max(speed));
     }
     HartmannResidual::new(
@@ -363,18 +367,24 @@ pub(crate) fn evolve<F: NumericalFlux<1, 3, Euler<1>>, V: VolumeIntegral<1, 3, E
         let s = (problem.init)(x[0]);
         law.conservative(&Primitive { density: s.0, velocity: [s.1], pressure: s.2 })
     });
-    let hartmann = hartmann_from_state(&law, &u, problem.domain.1 - problem.domain.0).map_err(|e| e.to_string())?;
+    let hartmann = match viscosity {
+        Some(ViscosityModel::Hartmann) => {
+            let length = problem.domain.1 - problem.domain.0;
+            Some(hartmann_from_state(&law, &u, length).map_err(|e| e.to_string())?)
+        }
+        _ => None,
+    };
     let pp = PerssonPeraire::new(Density);
-    match viscosity {
-        Some(ViscosityModel::PerssonPeraire) => {
+    match (viscosity, &hartmann) {
+        (Some(ViscosityModel::PerssonPeraire), _) => {
             let term = viscosity_term(dg.space(), law, pp.clone(), &bcs)?;
             dg = dg.with_operator(term);
         }
-        Some(ViscosityModel::Hartmann) => {
-            let term = viscosity_term(dg.space(), law, hartmann.clone(), &bcs)?;
+        (Some(ViscosityModel::Hartmann), Some(h)) => {
+            let term = viscosity_term(dg.space(), law, h.clone(), &bcs)?;
             dg = dg.with_operator(term);
         }
-        None => {}
+        _ => {}
     }
     if zhang_shu {
         dg = dg.with_limiter(ZhangShuLimiter::new(law));
@@ -397,6 +407,7 @@ pub(crate) fn evolve<F: NumericalFlux<1, 3, Euler<1>>, V: VolumeIntegral<1, 3, E
         let dt = loop {
             let retry = zhang_shu || viscosity == Some(ViscosityModel::Hartmann);
             let taken = limited_step(&mut rk, &mut dg, t, (&mut u, &mut start), dt, retry, &mut run.retries)?;
+            // After MAX_HALVINGS redos the step is kept (counted in `retries` like the others).
             if viscosity != Some(ViscosityModel::Hartmann) || redone == MAX_HALVINGS {
                 break taken;
             }
@@ -424,14 +435,14 @@ pub(crate) fn evolve<F: NumericalFlux<1, 3, Euler<1>>, V: VolumeIntegral<1, 3, E
     let flagged =
         |f: kinspray::dg::shock_capturing::ViscosityFields| f.element_viscosity.iter().filter(|&&v| v > 0.0).count();
     let fields = |e: DgError| e.to_string();
-    run.flagged_elements = match viscosity {
-        Some(ViscosityModel::PerssonPeraire) => {
+    run.flagged_elements = match (viscosity, hartmann) {
+        (Some(ViscosityModel::PerssonPeraire), _) => {
             flagged(viscosity_term(dg.space(), law, pp, &bcs)?.fields(dg.space(), &u, t).map_err(fields)?)
         }
-        Some(ViscosityModel::Hartmann) => {
-            flagged(viscosity_term(dg.space(), law, hartmann, &bcs)?.fields(dg.space(), &u, t).map_err(fields)?)
+        (Some(ViscosityModel::Hartmann), Some(h)) => {
+            flagged(viscosity_term(dg.space(), law, h, &bcs)?.fields(dg.space(), &u, t).map_err(fields)?)
         }
-        None => cache.chunks(2).filter(|c| c[0] > 0.0).count(),
+        _ => cache.chunks(2).filter(|c| c[0] > 0.0).count(),
     };
     Ok((dg.space().clone(), u, t))
 }
