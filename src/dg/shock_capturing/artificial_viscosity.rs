@@ -138,8 +138,8 @@ pub(super) fn max_wave_speed<const D: usize, const NV: usize, L: ConservationLaw
 /// What a sensor found in one element.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ElementViscosity {
-    /// The sensor's value (for [`PerssonPeraire`], $s_e = \log_{10} S_e$, at
-    /// least [`SENSOR_FLOOR`]).
+    /// The sensor's value (for [`super::PerssonPeraire`], $s_e = \log_{10} S_e$, at
+    /// least [`SENSOR_FLOOR`]; for [`super::HartmannResidual`], the rate $r_e$ in 1/s).
     pub sensor: f64,
     /// $\varepsilon_e$ (m²/s), finite and at least 0.
     pub viscosity: f64,
