@@ -92,7 +92,15 @@ fn the_interface_residual_of_a_step_is_the_upwind_flux_jump_per_volume() {
     let eps = h * h * (h / ell).powf(-HARTMANN_EXPONENT) * 4.0 * a / q;
     assert!((f.element_viscosity[0] - eps).abs() <= 1e-13 * eps, "{:?} vs {eps}", f.element_viscosity);
     assert!(f.element_viscosity[1] <= 1e-12 * eps, "{:?}", f.element_viscosity);
-    assert!((sensor.residual_viscosity(0.25, 3, 4.0 * a / q) - eps).abs() <= 1e-15 * eps);
+    assert!((sensor.residual_viscosity(0.25, 3, 4.0 * a / q).unwrap() - eps).abs() <= 1e-15 * eps);
+    // Its arguments are checked: an error naming each, not a number.
+    for h in [0.0, -0.25, f64::NAN, f64::INFINITY] {
+        assert_eq!(field(sensor.residual_viscosity(h, 3, 1.0).unwrap_err()), "size");
+    }
+    assert_eq!(field(sensor.residual_viscosity(0.25, 0, 1.0).unwrap_err()), "degree");
+    for r in [-1.0, f64::NAN, f64::INFINITY] {
+        assert_eq!(field(sensor.residual_viscosity(0.25, 3, r).unwrap_err()), "rate");
+    }
     // The cap c λ h / N.
     let capped = HartmannResidual::new(ell, [q]).unwrap().with_cap_scale(1e-3).unwrap();
     let av = ArtificialViscosity::new(&space, law, capped, ViscousScheme::Br1, BoundaryConditions::new()).unwrap();

@@ -183,10 +183,22 @@ impl<const NV: usize> HartmannResidual<NV> {
     }
 
     /// The uncapped viscosity $C_\varepsilon\tilde h^2(\tilde h/\ell)^{-\beta} r$
-    /// of an element of length `size` (m) at degree `degree` ≥ 1 with the
-    /// normalised residual `rate` $r$ (1/s).
-    pub fn residual_viscosity(&self, size: f64, degree: usize, rate: f64) -> f64 {
-        let h = size / degree.max(1) as f64;
+    /// (m²/s) of an element of length `size` (m) at degree `degree` with the
+    /// normalised residual `rate` $r$ (1/s). Errors unless `size` is in
+    /// $(0, \infty)$, `degree` at least 1 and `rate` in $[0, \infty)$.
+    pub fn residual_viscosity(&self, size: f64, degree: usize, rate: f64) -> Result<f64, DgError> {
+        if !(size > 0.0 && size.is_finite()) {
+            return Err(invalid("size", format!("{size} m must be in (0, inf)")));
+        }
+        if degree == 0 {
+            return Err(invalid("degree", "0 has no residual viscosity; it must be at least 1".into()));
+        }
+        Ok(self.uncapped(size, degree, non_negative("rate", rate)?))
+    }
+
+    /// [`Self::residual_viscosity`] of checked arguments.
+    fn uncapped(&self, size: f64, degree: usize, rate: f64) -> f64 {
+        let h = size / degree as f64;
         self.constant * h * h * (h / self.length).powf(-self.exponent) * rate
     }
 }
@@ -213,7 +225,7 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> ViscositySensor
             rate += r / q;
         }
         let degree = ops.degree();
-        let eps = self.residual_viscosity(size, degree, rate);
+        let eps = self.uncapped(size, degree, rate);
         if eps == 0.0 {
             return Ok(ElementViscosity { sensor: rate, viscosity: 0.0 });
         }
