@@ -12,7 +12,8 @@ use kinspray_verification::drivers::{
 };
 use kinspray_verification::studies::{
     AdamsOrder, Advection, BurgersMms, EulerMms, EulerVortex, FreeStream, Hydro, Impact, Nozzle, NsExact, NsMms,
-    RkOrder, ShockCapturing, ShockCapturing2d, ShockTubes, UnderexpandedJet,
+    RkOrder, ShockCapturing, ShockCapturing2d, ShockTubes, ShockWorkPrecision, UnderexpandedJet,
+    UnderexpandedJetDegree,
 };
 use kinspray_verification::study::{Study, Tier};
 use std::path::PathBuf;
@@ -263,6 +264,51 @@ fn underexpanded_jet() {
         let scaled = row["mach_disk_distance"].as_f64().unwrap() / row["case"]["pressure_ratio"].as_f64().unwrap();
         assert!((0.25..=1.5).contains(&scaled), "{row}");
     }
+}
+
+/// The jet's degree study (issue #14), quick tier: N = 2 at p0/pb = 20 on
+/// elements of D/2 at the slit (the half slit is one element), to the
+/// quick tier's end time with positive states and a first shock where the
+/// planar scaling puts it, as in `underexpanded_jet`.
+#[test]
+fn underexpanded_jet_degree() {
+    let out = UnderexpandedJetDegree.run(Tier::Quick).unwrap_or_else(|e| panic!("{e}"));
+    let jets: Vec<_> = out.json_rows.iter().filter(|r| r["kind"] == "underexpanded-jet").collect();
+    assert_eq!(jets.len(), 1);
+    let row = jets[0];
+    assert_eq!(row["case"]["first_cell"], 0.5);
+    assert!(row["finished"].as_bool().unwrap() && row["failure"].is_null(), "{row}");
+    assert!(row["min_density"].as_f64().unwrap() > 0.0 && row["min_pressure"].as_f64().unwrap() > 0.0, "{row}");
+    let scaled = row["mach_disk_distance"].as_f64().unwrap() / row["case"]["pressure_ratio"].as_f64().unwrap();
+    assert!((0.25..=1.5).contains(&scaled), "{row}");
+}
+
+/// The shock-capturing work-precision study (issue #14), quick tier: Sod with
+/// `blend-zs` at N = 1 and 3 on 200 and 400 DOF and the Sedov blast at N = 3
+/// on 16²: every run finishes with a wall time, the Sod error falls with the
+/// DOF at each degree, the Sedov front is within 3.5 % (as in the
+/// `shock-capturing` study) and the 1 % verdict row names its mesh.
+#[test]
+fn shock_work_precision() {
+    let out = ShockWorkPrecision.run(Tier::Quick).unwrap_or_else(|e| panic!("{e}"));
+    let rows = |kind: &'static str| out.json_rows.iter().filter(move |r| r["kind"] == kind);
+    let sod: Vec<_> = rows("sod-work").collect();
+    assert_eq!(sod.len(), 4);
+    for row in &sod {
+        assert!(row["failure"].is_null() && row["wall_time"].as_f64().unwrap() > 0.0, "{row}");
+    }
+    for pair in sod.chunks(2) {
+        assert_eq!(pair[0]["degree"], pair[1]["degree"]);
+        assert!(pair[1]["l1_density"].as_f64().unwrap() < pair[0]["l1_density"].as_f64().unwrap(), "{pair:?}");
+    }
+    let sedov: Vec<_> = rows("sedov-work").collect();
+    assert_eq!(sedov.len(), 1);
+    assert!(sedov[0]["relative_error"].as_f64().unwrap().abs() < 0.035, "{}", sedov[0]);
+    assert!(sedov[0]["wall_time"].as_f64().unwrap() > 0.0);
+    let target: Vec<_> = rows("sedov-target").collect();
+    assert_eq!(target.len(), 1);
+    assert_eq!(target[0]["elements"], 16);
+    assert_eq!(out.plots.len(), 2);
 }
 
 /// The hydrocode (issue #15): Sod, Noh, water–air and disc-advection orders,

@@ -7,6 +7,9 @@
 //!   [`OdeSystem::stable_step`]$(t, \mathbf y)$, the last step shortened to end
 //!   at $t_1$ — what a DG run uses, the CFL limit following the solution. A
 //!   system without a finite stable step is an error here (use a fixed step).
+//! * [`TimeStep::CourantRetry`]: the same, and a step whose stages or
+//!   result the system refuses is redone from its start at half the size
+//!   (positivity-limited runs).
 //!
 //! Both check the state's size, the growth limit and finiteness as the
 //! integrators' own drivers do, call the system's stage limiter, and return
@@ -29,6 +32,40 @@ pub enum TimeStep {
     Fixed(f64),
     /// This Courant number times the system's stable step, every step.
     Courant(f64),
+    /// [`TimeStep::Courant`], and a step that fails — the right-hand side
+    /// fails at a later stage (whatever its error), the stage limiter fails,
+    /// or the result is not finite — is redone from its start at half the
+    /// size, at most `halvings` times in a row (at most
+    /// [`MAX_STEP_HALVINGS`]), each redo counted in
+    /// [`IntegrationStats::rejected`] (the failed attempts' evaluations are
+    /// in `rhs_evaluations`); the next step starts again from the Courant
+    /// estimate. Not redone: a right-hand side that fails at the step's
+    /// start, growth past the limit, a failing stable-step estimate, bad
+    /// settings. When the halvings run out, the state is the last accepted
+    /// one and the error is the last attempt's. What positivity-limited DG runs need: the
+    /// Zhang–Shu condition is on the element means of each stage, which a
+    /// step sized on its start state can violate where a strong wave
+    /// arrives (or an artificial viscosity switches on) within the step.
+    CourantRetry {
+        /// Courant number.
+        courant: f64,
+        /// Largest number of halvings of one step.
+        halvings: u32,
+    },
+}
+
+/// Largest [`TimeStep::CourantRetry`] halvings (a step of 2⁻⁶⁰ of its estimate is round-off).
+pub const MAX_STEP_HALVINGS: u32 = 60;
+
+/// Whether a step from `t` that failed with `e` may be redone smaller: the
+/// system refused a stage or the result, not a setting, and not the step's
+/// start (a right-hand side that fails at `t` fails at any step size).
+fn retryable(e: &OdeError, t: f64) -> bool {
+    match e {
+        OdeError::Rhs { time, .. } => *time != t,
+        OdeError::Limiter { .. } | OdeError::NonFinite { .. } => true,
+        _ => false,
+    }
 }
 
 /// A one-step integrator driven by [`TimeStep`].
@@ -47,14 +84,16 @@ pub trait TimeIntegrator {
     ) -> Result<IntegrationStats, OdeError>;
 }
 
-/// The Courant-number loop: `step(sys, y, t, h, bound)` until `t1`.
+/// The Courant-number loop: `step(sys, y, t, h, bound)` until `t1`; with
+/// `halvings`, a failed step is redone from its start at half the size at
+/// most that many times in a row. Returns the number of redone steps.
 pub(crate) fn courant_steps<S: OdeSystem>(
     sys: &mut S,
     y: &mut [f64],
     (n, growth): (usize, Option<f64>),
-    (t0, t1, courant): (f64, f64, f64),
+    (t0, t1, courant, halvings): (f64, f64, f64, Option<u32>),
     mut step: impl FnMut(&mut S, &mut [f64], f64, f64, (f64, f64)) -> Result<(), OdeError>,
-) -> Result<(), OdeError> {
+) -> Result<u64, OdeError> {
     check_size(n, y.len())?;
     if !(t1 >= t0) || !t0.is_finite() || !t1.is_finite() {
         return Err(OdeError::InvalidParameter { field: "t_end", reason: format!("[{t0}, {t1}] is not an interval") });
@@ -65,8 +104,17 @@ pub(crate) fn courant_steps<S: OdeSystem>(
             reason: format!("{courant} must be positive and finite"),
         });
     }
+    if let Some(h) = halvings.filter(|&h| h > MAX_STEP_HALVINGS) {
+        return Err(OdeError::InvalidParameter {
+            field: "halvings",
+            reason: format!("{h} is above {MAX_STEP_HALVINGS}"),
+        });
+    }
     let bound = growth_bound(y, growth);
     check_bounded(t0, y, bound)?;
+    // The start of the step, kept only when a failed step may be redone (one allocation per call).
+    let mut start = if halvings.is_some() { y.to_vec() } else { Vec::new() };
+    let mut redone = 0;
     let mut t = t0;
     while t < t1 {
         let stable = sys.stable_step(t, y).map_err(|e| OdeError::rhs(t, e))?;
@@ -91,10 +139,34 @@ pub(crate) fn courant_steps<S: OdeSystem>(
         if !last && t + hh <= t {
             return Err(OdeError::StepSizeTooSmall { time: t, step: hh, min: t.abs() * f64::EPSILON });
         }
-        step(sys, y, t, hh, bound)?;
+        let Some(max) = halvings else {
+            step(sys, y, t, hh, bound)?;
+            t = if last { t1 } else { t + hh };
+            continue;
+        };
+        start.copy_from_slice(y);
+        let (mut hh, mut last, mut k) = (hh, last, 0);
+        loop {
+            match step(sys, y, t, hh, bound) {
+                Ok(()) => break,
+                Err(e) if k < max && retryable(&e, t) => {
+                    y.copy_from_slice(&start);
+                    (hh, last, k) = (0.5 * hh, false, k + 1);
+                    redone += 1;
+                    if t + hh <= t {
+                        return Err(OdeError::StepSizeTooSmall { time: t, step: hh, min: t.abs() * f64::EPSILON });
+                    }
+                }
+                // Out of halvings, or not a refused state: the last accepted state, and the last attempt's error.
+                Err(e) => {
+                    y.copy_from_slice(&start);
+                    return Err(e);
+                }
+            }
+        }
         t = if last { t1 } else { t + hh };
     }
-    Ok(())
+    Ok(redone)
 }
 
 /// The fixed step is the integrator's own `integrate`; the Courant step runs
@@ -117,15 +189,29 @@ macro_rules! one_step_integrator {
             ) -> Result<IntegrationStats, OdeError> {
                 match step {
                     TimeStep::Fixed(dt) => self.integrate(sys, y, t0, t1, dt, None),
-                    TimeStep::Courant(c) => {
-                        let before = self.stats();
-                        let size = (self.size(), self.growth_limit());
-                        courant_steps(sys, y, size, (t0, t1, c), |sys, y, t, h, b| {
-                            self.step_bounded(sys, t, y, h, None, b)
-                        })?;
-                        Ok(stats_since(self.stats(), before))
+                    TimeStep::Courant(c) => self.advance_courant(sys, y, (t0, t1, c, None)),
+                    TimeStep::CourantRetry { courant, halvings } => {
+                        self.advance_courant(sys, y, (t0, t1, courant, Some(halvings)))
                     }
                 }
+            }
+        }
+
+        impl $ty {
+            /// The Courant-number arms of [`TimeIntegrator::advance`].
+            fn advance_courant<S: OdeSystem>(
+                &mut self,
+                sys: &mut S,
+                y: &mut [f64],
+                (t0, t1, c, halvings): (f64, f64, f64, Option<u32>),
+            ) -> Result<IntegrationStats, OdeError> {
+                let before = self.stats();
+                let size = (self.size(), self.growth_limit());
+                let redone = courant_steps(sys, y, size, (t0, t1, c, halvings), |sys, y, t, h, b| {
+                    self.step_bounded(sys, t, y, h, None, b)
+                })?;
+                self.count_redone(redone);
+                Ok(stats_since(self.stats(), before))
             }
         }
     };

@@ -35,7 +35,7 @@ pub use adams::{
     Rational, StepControl, StiffnessPolicy, adams_bashforth, adams_bashforth_error_constant, adams_moulton,
     adams_moulton_error_constant,
 };
-pub use driver::{TimeIntegrator, TimeStep};
+pub use driver::{MAX_STEP_HALVINGS, TimeIntegrator, TimeStep};
 pub use events::{EventAction, EventFunction, EventHit};
 pub use exponential::{ExponentialRk2, RelaxationSystem, phi12};
 pub use runge_kutta::{AdaptiveParams, ButcherTableau, ExplicitRungeKutta, LowStorageRk, PiController};
@@ -212,7 +212,7 @@ impl OdeError {
 pub struct IntegrationStats {
     /// Accepted steps.
     pub steps: u64,
-    /// Rejected steps (adaptive only).
+    /// Rejected steps (adaptive control, or redone by [`TimeStep::CourantRetry`]).
     pub rejected: u64,
     /// Right-hand-side evaluations.
     pub rhs_evaluations: u64,

@@ -3,7 +3,8 @@
 
 use kinspray::basis::vandermonde::orthonormal_legendre;
 use kinspray::dg::shock_capturing::{
-    Component, DensityTimesPressure, FixedBlending, HennemannGassner, SubcellBlending, ZhangShuLimiter, modal_energy,
+    Component, DensityTimesPressure, FixedBlending, HennemannGassner, IndicatorVariable, SHARPNESS, SubcellBlending,
+    ZhangShuLimiter, modal_energy,
 };
 use kinspray::dg::{
     BoundaryConditions, Dg, DgError, DgOperators, DgParams, DgSpace, Extrapolation, FluxDifferencing, Parallelism,
@@ -110,6 +111,24 @@ fn modal_energy_sees_the_highest_modes() {
     // f = 1.1 + 0.1 x: m0² = 2 * 1.1², m1² = 0.1² * 2/3.
     let (m0, m1) = (2.0 * 1.21, 0.01 * 2.0 / 3.0);
     assert!((energy::<1>(&ops1, &[1.0, 1.2]) - m1 / (m0 + m1)).abs() < 1e-15);
+}
+
+/// A non-finite indicator value of an admissible state (ρp overflows at
+/// ρ = p = 1e160) is an error naming the element and the first such node.
+#[test]
+fn an_overflowing_indicator_names_its_first_node() {
+    let mesh = CartesianMesh::<1>::cube(0.0, 1.0, 4, true).build().unwrap();
+    let law = euler::<1>();
+    let vol = SubcellBlending::new(WeakForm, Rusanov, HennemannGassner::new(DensityTimesPressure));
+    let params = DgParams { degree: 3, parallelism: Parallelism::Serial };
+    let mut dg = Dg::new(&mesh, law, Rusanov, vol, BoundaryConditions::new(), params).unwrap();
+    let mut u = dg.project(|_| state::<1, 3>(1.0, [0.0], 1e5));
+    for node in [1, 3] {
+        u[2 * 4 + node] = state::<1, 3>(1e160, [0.0], 1e160);
+    }
+    let mut du = vec![[0.0; 3]; u.len()];
+    let e = dg.rhs(&u, 0.0, &mut du).unwrap_err().to_string();
+    assert!(e.contains("element 2") && e.contains("node 1") && e.contains("density_pressure` is inf"), "{e}");
 }
 
 #[test]
@@ -427,6 +446,43 @@ fn zhang_shu_refuses_an_inadmissible_mean_naming_the_element() {
     assert!(ZhangShuLimiter::new(euler::<1>()).with_relative_floor(f64::NAN).is_err());
     assert_eq!(ZhangShuLimiter::<1>::courant_number(3), 1.0 / 3.0);
     assert_eq!(ZhangShuLimiter::<1>::courant_number(0), 1.0);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+    /// The factor skips the `exp` of the ramp where α < α_min: it equals the
+    /// published formula (logistic ramp, the α_min cut to 0 and to 1, the
+    /// α_max cap) for any energy, degree and bounds.
+    #[test]
+    fn alpha_equals_the_published_ramp(
+        energy in 0.0f64..=1.0,
+        near in 0.0f64..3.0,
+        degree in 1usize..=8,
+        alpha_min in 0.0f64..0.4,
+        alpha_max in 0.45f64..=1.0,
+    ) {
+        let hg = HennemannGassner::new(DensityTimesPressure).with_alpha_bounds(alpha_min, alpha_max).unwrap();
+        let t = HennemannGassner::<DensityTimesPressure>::threshold(degree);
+        // Half the cases near the threshold, where the ramp is neither 0 nor 1.
+        for e in [energy, (near * t).min(1.0)] {
+            let a = 1.0 / (1.0 + (-SHARPNESS / t * (e - t)).exp());
+            let a = if a < alpha_min { 0.0 } else if a > 1.0 - alpha_min { 1.0 } else { a };
+            let expected = a.min(alpha_max);
+            let got = hg.alpha_of_energy(e, degree).unwrap();
+            // Equal, except within round-off of the α_min cut, where the cut may fall either side.
+            prop_assert!(got == expected || (expected - alpha_min).abs() < 1e-12, "E = {e}: {got} against {expected}");
+        }
+    }
+
+    /// ρp without the division by ρ equals ρ times the law's pressure.
+    #[test]
+    fn density_times_pressure_is_rho_p(rho in 1e-8f64..1e3, v in -3e3f64..3e3, w in -3e3f64..3e3, p in 1e-6f64..1e8) {
+        let law = euler::<2>();
+        let u = state::<2, 4>(rho, [v, w], p);
+        let got = IndicatorVariable::<2, 4, Euler<2>>::value(&DensityTimesPressure, &law, &u);
+        let scale = rho * (p + 0.5 * rho * (v * v + w * w));
+        prop_assert!((got - rho * law.pressure(&u)).abs() <= 1e-13 * scale, "{got} against {}", rho * law.pressure(&u));
+    }
 }
 
 proptest! {

@@ -145,3 +145,117 @@ fn failures_are_errors_with_time_not_panics() {
     let err = rk.integrate_adaptive(&mut sys, &mut [1.0], 0.0, 1.0, &AdaptiveParams::default(), None).unwrap_err();
     assert!(matches!(err, OdeError::InvalidParameter { field: "tableau", .. }));
 }
+
+/// y' = −y whose stage limiter refuses a negative state: an SSP RK3 stage
+/// y(1 − h) is negative for h > 1, so a Courant number of 1.5 (on a stable
+/// step of 1) fails and 0.75 does not.
+struct RefusesNegative;
+
+impl OdeSystem for RefusesNegative {
+    type Error = std::io::Error;
+    fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), std::io::Error> {
+        dy[0] = -y[0];
+        Ok(())
+    }
+    fn limit(&mut self, t: f64, y: &mut [f64]) -> Result<(), std::io::Error> {
+        if y[0] < 0.0 { Err(std::io::Error::other(format!("negative state {} at t = {t}", y[0]))) } else { Ok(()) }
+    }
+    fn limits(&self) -> bool {
+        true
+    }
+    fn stable_step(&self, _t: f64, _y: &[f64]) -> Result<f64, std::io::Error> {
+        Ok(1.0)
+    }
+}
+
+/// `TimeStep::CourantRetry` redoes a failed step at half the size and counts
+/// it as rejected; each step starts again from the Courant estimate; with no
+/// failure it is the plain Courant driver bit for bit; zero halvings fail as
+/// the plain driver does; too many halvings is an error naming the field.
+#[test]
+fn courant_retry_halves_failed_steps() {
+    use kinspray::ode::{MAX_STEP_HALVINGS, TimeIntegrator, TimeStep};
+    let mut rk = ExplicitRungeKutta::new(ButcherTableau::ssprk33(), 1);
+    let mut y = [1.0];
+    let stats =
+        rk.advance(&mut RefusesNegative, &mut y, 0.0, 3.0, TimeStep::CourantRetry { courant: 1.5, halvings: 3 });
+    let stats = stats.unwrap();
+    // Steps of 1.5 fail and are redone at 0.75 from 0, 0.75 and 1.5; the last, 0.75 long, passes.
+    assert_eq!((stats.steps, stats.rejected), (4, 3), "{stats:?}");
+    let mut fixed = [1.0];
+    rk.advance(&mut RefusesNegative, &mut fixed, 0.0, 3.0, TimeStep::Fixed(0.75)).unwrap();
+    assert_eq!(y, fixed);
+    assert!(matches!(
+        rk.advance(&mut RefusesNegative, &mut [1.0], 0.0, 3.0, TimeStep::Courant(1.5)),
+        Err(OdeError::Limiter { .. })
+    ));
+    assert!(matches!(
+        rk.advance(&mut RefusesNegative, &mut [1.0], 0.0, 3.0, TimeStep::CourantRetry { courant: 1.5, halvings: 0 }),
+        Err(OdeError::Limiter { .. })
+    ));
+    let (mut a, mut b) = ([1.0], [1.0]);
+    let sa = rk.advance(&mut RefusesNegative, &mut a, 0.0, 3.0, TimeStep::Courant(0.5)).unwrap();
+    let sb = rk.advance(&mut RefusesNegative, &mut b, 0.0, 3.0, TimeStep::CourantRetry { courant: 0.5, halvings: 5 });
+    assert_eq!((a, sa), (b, sb.unwrap()));
+    let too_many = TimeStep::CourantRetry { courant: 0.5, halvings: MAX_STEP_HALVINGS + 1 };
+    match rk.advance(&mut RefusesNegative, &mut [1.0], 0.0, 3.0, too_many) {
+        Err(OdeError::InvalidParameter { field, .. }) => assert_eq!(field, "halvings"),
+        other => panic!("{other:?}"),
+    }
+    // Growth past the limit is not a state the system refused: no retry.
+    struct Grows;
+    impl OdeSystem for Grows {
+        type Error = std::io::Error;
+        fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), std::io::Error> {
+            dy[0] = 10.0 * y[0];
+            Ok(())
+        }
+        fn stable_step(&self, _t: f64, _y: &[f64]) -> Result<f64, std::io::Error> {
+            Ok(0.1)
+        }
+    }
+    let mut rk1 = ExplicitRungeKutta::new(ButcherTableau::ssprk33(), 1);
+    rk1.set_growth_limit(Some(2.0)).unwrap();
+    let r = rk1.advance(&mut Grows, &mut [1.0], 0.0, 1.0, TimeStep::CourantRetry { courant: 0.5, halvings: 5 });
+    // R(0.5) = 1.6458 per step of 0.05: past 2 at the second step's end, t = 0.1, not after halvings.
+    match r {
+        Err(OdeError::Diverged { time, .. }) => assert!((time - 0.1).abs() < 1e-12, "{time}"),
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(rk1.stats().rejected, 0);
+}
+
+/// y' = −y whose right-hand side is NaN for a negative state: a step that
+/// goes non-finite is redone, also by the low-storage scheme (whose register
+/// must not carry the NaN into the redo), counting the redone steps once and
+/// every evaluation; the integrator's own counters agree with `advance`'s.
+#[test]
+fn courant_retry_redoes_non_finite_steps() {
+    use kinspray::ode::{TimeIntegrator, TimeStep};
+    struct NanBelowZero;
+    impl OdeSystem for NanBelowZero {
+        type Error = std::io::Error;
+        fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), std::io::Error> {
+            dy[0] = if y[0] < 0.0 { f64::NAN } else { -y[0] };
+            Ok(())
+        }
+        fn stable_step(&self, _t: f64, _y: &[f64]) -> Result<f64, std::io::Error> {
+            Ok(1.0)
+        }
+    }
+    let mut rk = LowStorageRk::carpenter_kennedy_rk45(1);
+    // Far beyond the stability interval (about 4): a plain Courant run turns non-finite.
+    assert!(matches!(
+        rk.advance(&mut NanBelowZero, &mut [1.0], 0.0, 8.0, TimeStep::Courant(8.0)),
+        Err(OdeError::NonFinite { .. })
+    ));
+    let mut rk = LowStorageRk::carpenter_kennedy_rk45(1);
+    let mut y = [1.0];
+    let stats = rk.advance(&mut NanBelowZero, &mut y, 0.0, 8.0, TimeStep::CourantRetry { courant: 8.0, halvings: 6 });
+    let stats = stats.unwrap();
+    assert!(stats.rejected > 0 && y[0].is_finite() && y[0] >= 0.0, "{stats:?}, y = {y:?}");
+    assert!((y[0] - (-8.0f64).exp()).abs() < 1e-2, "y = {}", y[0]);
+    // Every attempt, accepted or redone, evaluated all five stages (the NaN shows only in the result).
+    assert_eq!(stats.rhs_evaluations, 5 * (stats.steps + stats.rejected), "{stats:?}");
+    assert_eq!(rk.stats(), stats, "the integrator's counters since construction");
+}

@@ -69,7 +69,9 @@ pub struct Component(pub usize);
 impl<const D: usize, const NV: usize> IndicatorVariable<D, NV, Euler<D>> for DensityTimesPressure {
     #[inline]
     fn value(&self, law: &Euler<D>, u: &[f64; NV]) -> f64 {
-        u[0] * law.pressure(u)
+        // ρp = (γ − 1)(ρ·ρE − |ρv|²/2): the pressure without its division by ρ.
+        let m2: f64 = (1..=D).map(|d| u[d] * u[d]).sum();
+        (law.gamma() - 1.0) * (u[0] * u[D + 1] - 0.5 * m2)
     }
     fn name(&self) -> &'static str {
         "density_pressure"
@@ -163,6 +165,11 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> BlendingIndicat
     }
 }
 
+/// $T(N) = a\,10^{-c(N+1)^{1/4}}$ computed.
+fn threshold_of_degree(degree: usize) -> f64 {
+    THRESHOLD_A * 10f64.powf(-THRESHOLD_C * ((degree + 1) as f64).powf(0.25))
+}
+
 /// The modal energy indicator of Hennemann et al. (2021) (see the module
 /// documentation) on the variable `I`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -171,6 +178,13 @@ pub struct HennemannGassner<I> {
     alpha_min: f64,
     alpha_max: f64,
     smoothing: bool,
+    /// $\ln(1/\alpha_{\min} - 1)$: a ramp exponent above it gives $\alpha < \alpha_{\min}$ (no `exp` needed).
+    zero_above: f64,
+}
+
+/// $\ln(1/\alpha_{\min} - 1)$ (infinite for $\alpha_{\min} = 0$).
+fn ramp_cutoff(alpha_min: f64) -> f64 {
+    (1.0 / alpha_min - 1.0).ln()
 }
 
 /// Threshold prefactor $a$ of $T(N) = a\,10^{-c(N+1)^{1/4}}$ (Hennemann et al. 2021, eq. 42).
@@ -184,7 +198,7 @@ impl<I> HennemannGassner<I> {
     /// The indicator on `variable` with the defaults $\alpha_{\min} = 0.001$,
     /// $\alpha_{\max} = 0.5$ and smoothing on (Trixi.jl).
     pub fn new(variable: I) -> Self {
-        Self { variable, alpha_min: 0.001, alpha_max: 0.5, smoothing: true }
+        Self { variable, alpha_min: 0.001, alpha_max: 0.5, smoothing: true, zero_above: ramp_cutoff(0.001) }
     }
 
     /// Sets $\alpha_{\min} \in [0, 0.5)$ and $\alpha_{\max} \in (0, 1]$ with $\alpha_{\min} < \alpha_{\max}$.
@@ -209,6 +223,7 @@ impl<I> HennemannGassner<I> {
         }
         self.alpha_min = alpha_min;
         self.alpha_max = alpha_max;
+        self.zero_above = ramp_cutoff(alpha_min);
         Ok(self)
     }
 
@@ -230,7 +245,10 @@ impl<I> HennemannGassner<I> {
 
     /// $T(N) = 0.5\cdot 10^{-1.8 (N+1)^{1/4}}$.
     pub fn threshold(degree: usize) -> f64 {
-        THRESHOLD_A * 10f64.powf(-THRESHOLD_C * ((degree + 1) as f64).powf(0.25))
+        // Tabulated once: two `powf` per element were a third of the indicator's cost.
+        static TABLE: std::sync::OnceLock<[f64; MAX_DEGREE + 1]> = std::sync::OnceLock::new();
+        let table = TABLE.get_or_init(|| std::array::from_fn(threshold_of_degree));
+        table.get(degree).copied().unwrap_or_else(|| threshold_of_degree(degree))
     }
 
     /// $\alpha$ from the modal energy $\mathcal E \in [0, 1]$ at degree
@@ -247,9 +265,15 @@ impl<I> HennemannGassner<I> {
     }
 
     /// [`alpha_of_energy`](Self::alpha_of_energy) for an energy known to be in $[0, 1]$.
+    #[inline]
     fn alpha_unchecked(&self, energy: f64, degree: usize) -> f64 {
         let t = Self::threshold(degree);
-        let a = 1.0 / (1.0 + (-SHARPNESS / t * (energy - t)).exp());
+        let z = -SHARPNESS / t * (energy - t);
+        // α = 1/(1 + e^z) < α_min exactly when z > ln(1/α_min - 1): smooth elements skip the `exp`.
+        if z > self.zero_above {
+            return 0.0;
+        }
+        let a = 1.0 / (1.0 + z.exp());
         let a = if a < self.alpha_min {
             0.0
         } else if a > 1.0 - self.alpha_min {
@@ -296,21 +320,28 @@ where
     L: ConservationLaw<D, NV>,
     I: IndicatorVariable<D, NV, L>,
 {
-    for (i, (v, ui)) in values.iter_mut().zip(u).enumerate() {
+    // One flag over the element, no branch per node; the failing node is looked up only on failure.
+    let mut finite = true;
+    for (v, ui) in values.iter_mut().zip(u) {
         *v = variable.value(law, ui);
-        if !v.is_finite() {
-            return Err((i, format!("{what} variable `{}` is {v}", variable.name())));
-        }
+        finite &= v.is_finite();
     }
-    Ok(())
+    if finite {
+        return Ok(());
+    }
+    let (i, v) = values.iter().enumerate().find(|(_, v)| !v.is_finite()).map_or((0, f64::NAN), |(i, v)| (i, *v));
+    Err((i, format!("{what} variable `{}` is {v}", variable.name())))
 }
 
 /// Runs `f` on a zeroed stack scratch of exactly `len` values (at most
-/// [`MAX_ELEMENT_NODES`]), from the smallest of three size classes, so that
+/// [`MAX_ELEMENT_NODES`]), from the smallest of four size classes, so that
 /// a small element does not clear 32 KB per call.
 #[inline]
 pub(super) fn with_scratch<R>(len: usize, f: impl FnOnce(&mut [f64]) -> R) -> R {
-    if len <= 64 {
+    // Sized to the element (2-D N = 3 has 16 nodes): zeroing a larger buffer per element was measurable.
+    if len <= 16 {
+        f(&mut [0.0; 16][..len])
+    } else if len <= 64 {
         f(&mut [0.0; 64][..len])
     } else if len <= 512 {
         f(&mut [0.0; 512][..len])

@@ -140,8 +140,14 @@ impl ExplicitRungeKutta {
             f(t + h, y);
         }
         sys.limit(t + h, y).map_err(|e| OdeError::limiter(t + h, e))?;
+        check_bounded(t + h, y, bound)?;
         self.stats.steps += 1;
-        check_bounded(t + h, y, bound)
+        Ok(())
+    }
+
+    /// Adds steps redone by the Courant driver to the rejected count.
+    pub(crate) fn count_redone(&mut self, n: u64) {
+        self.stats.rejected += n;
     }
 
     /// Integrates from `t0` to `t1` with $\lceil (t_1 - t_0)/\Delta t\rceil$ equal steps of at most `dt`;

@@ -154,8 +154,10 @@ impl LowStorageRk {
             sys.rhs(ti, y, &mut self.f).map_err(|e| OdeError::rhs(ti, e))?;
             self.stats.rhs_evaluations += 1;
             let (ai, bi) = (self.a[i], self.b[i]);
+            // A_1 = 0: the first stage starts the register afresh, so a non-finite value left by a failed
+            // step (redone by `TimeStep::CourantRetry`) cannot leak in through 0 · NaN.
             for ((acc, yv), fv) in self.acc.iter_mut().zip(y.iter_mut()).zip(&self.f) {
-                *acc = ai * *acc + h * fv;
+                *acc = if i == 0 { h * fv } else { ai * *acc + h * fv };
                 *yv += bi * *acc;
             }
             let tn = if i + 1 < self.c.len() { t + self.c[i + 1] * h } else { t + h };
@@ -164,8 +166,14 @@ impl LowStorageRk {
             }
             sys.limit(tn, y).map_err(|e| OdeError::limiter(tn, e))?;
         }
+        check_bounded(t + h, y, bound)?;
         self.stats.steps += 1;
-        check_bounded(t + h, y, bound)
+        Ok(())
+    }
+
+    /// Adds steps redone by the Courant driver to the rejected count.
+    pub(crate) fn count_redone(&mut self, n: u64) {
+        self.stats.rejected += n;
     }
 
     /// Integrates from `t0` to `t1` with equal steps of at most `dt`; stops

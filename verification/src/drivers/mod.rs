@@ -41,7 +41,7 @@ pub use ns_exact::{
     channel_errors, couette, ns_exact_convergence, poiseuille,
 };
 pub use rk_order::{RkMethod, default_steps, rk_convergence, rk_stability_interval};
-pub use sedov::{SEDOV_ENERGY, SEDOV_RADIUS, SedovRun, run_sedov};
+pub use sedov::{SEDOV_ENERGY, SEDOV_RADIUS, SedovRun, run_sedov, run_sedov_with};
 pub use shock_capturing::{
     CaptureScheme, CapturedTubeRun, ViscosityModel, capture_courant, extreme_cases, hartmann_from_state,
     run_captured_tube,

@@ -10,11 +10,12 @@
 //! deposited as a Gaussian of pressure, $p = p_0 + (\gamma-1)\,e\,\exp(-r^2/\sigma^2)$
 //! with $\sigma = 2h$ ($h$ the element size), $e$ scaled so that the discrete
 //! total energy (LGL quadrature) of the quarter is $E_0/4$ above the
-//! background exactly. Scheme: the `blend-zs` of the study (split form with
+//! background exactly. Scheme ([`run_sedov`]): the `blend-zs` of the study (split form with
 //! Ranocha's flux blended with the Rusanov subcell FV by the Hennemann et
 //! al. indicator on ρp, Rusanov surface flux, Zhang–Shu limiter), SSP RK3 at
 //! Courant number $\min(0.4, 0.9/N)$, the step halved and retried when a
-//! stage goes bad (as in the 1-D driver).
+//! stage goes bad (as in the 1-D driver); [`run_sedov_with`] also runs
+//! `weak-zs` (the weak form with the Rusanov flux and the same limiter).
 //!
 //! Shock radius: the nodes are binned by radius (bins of a quarter of the
 //! node spacing $h/(N+1)$, largest density per bin); the shock radius is the
@@ -26,10 +27,10 @@
 //! 32², 64² at N = 3), so the centre is not claimed as a measure. Symmetry error: the largest
 //! $|\rho(x, y) - \rho(y, x)|$ over node pairs, relative to the largest density.
 
-use super::shock_capturing::{capture_courant, march_bounded};
+use super::shock_capturing::{CaptureScheme, capture_courant, march_bounded};
 use kinspray::dg::boundary_conditions::SlipWall;
 use kinspray::dg::shock_capturing::{DensityTimesPressure, HennemannGassner, SubcellBlending, ZhangShuLimiter};
-use kinspray::dg::{BoundaryConditions, Dg, DgParams, FluxDifferencing, Parallelism};
+use kinspray::dg::{BoundaryConditions, Dg, DgParams, FluxDifferencing, Parallelism, VolumeIntegral, WeakForm};
 use kinspray::equations::{Euler, Primitive};
 use kinspray::gas::IdealGas;
 use kinspray::mesh::CartesianMesh;
@@ -75,14 +76,23 @@ pub struct SedovRun {
     pub steps: usize,
     /// Steps retried at half the step.
     pub retries: usize,
+    /// Wall time of the run (s, all threads).
+    pub wall_time: f64,
     /// Why the run stopped early.
     pub failure: Option<String>,
 }
 
-/// Runs the Sedov blast at `degree` on `elements`² elements with background pressure `p0`.
+/// Runs the Sedov blast with `blend-zs` at `degree` on `elements`² elements with background pressure `p0`.
 pub fn run_sedov(degree: usize, elements: usize, p0: f64) -> SedovRun {
+    run_sedov_with(CaptureScheme::BlendZhangShu, degree, elements, p0)
+}
+
+/// [`run_sedov`] with `scheme`: `blend-zs` or `weak-zs` (the weak form with
+/// the Rusanov flux and the Zhang–Shu limiter), the two schemes that claim
+/// positivity; any other is a failed run naming the scheme.
+pub fn run_sedov_with(scheme: CaptureScheme, degree: usize, elements: usize, p0: f64) -> SedovRun {
     let mut run = SedovRun {
-        scheme: "blend-zs",
+        scheme: scheme.name(),
         degree,
         elements,
         background_pressure: p0,
@@ -97,21 +107,34 @@ pub fn run_sedov(degree: usize, elements: usize, p0: f64) -> SedovRun {
         min_pressure: f64::INFINITY,
         steps: 0,
         retries: 0,
+        wall_time: f64::NAN,
         failure: None,
     };
-    if let Err(e) = integrate(&mut run) {
+    let start = std::time::Instant::now();
+    let r = match scheme {
+        CaptureScheme::BlendZhangShu => integrate(
+            &mut run,
+            SubcellBlending::new(FluxDifferencing(Ranocha), Rusanov, HennemannGassner::new(DensityTimesPressure)),
+        ),
+        CaptureScheme::WeakZhangShu => integrate(&mut run, WeakForm),
+        other => Err(format!("scheme `{}` is not run on the Sedov blast (blend-zs or weak-zs)", other.name())),
+    };
+    run.wall_time = start.elapsed().as_secs_f64();
+    if let Err(e) = r {
         run.failure = Some(e);
     }
     run
 }
 
-fn integrate(run: &mut SedovRun) -> Result<(), String> {
+fn integrate<V: VolumeIntegral<2, 4, Euler<2>>>(run: &mut SedovRun, volume: V) -> Result<(), String> {
     let (degree, elements, p0) = (run.degree, run.elements, run.background_pressure);
+    if degree == 0 || elements == 0 {
+        return Err(format!("degree {degree} and {elements} elements: both must be at least 1"));
+    }
     let law = Euler::<2>::new(IdealGas::new(1.4, kinspray::gas::R_AIR).map_err(|e| e.to_string())?);
     let length = 1.2;
     let mesh = CartesianMesh::<2>::cube(0.0, length, elements, false).build().map_err(|e| e.to_string())?;
     let bcs = BoundaryConditions::new().with_all(mesh.boundary_tags(), || SlipWall::new(law));
-    let volume = SubcellBlending::new(FluxDifferencing(Ranocha), Rusanov, HennemannGassner::new(DensityTimesPressure));
     let params = DgParams { degree, parallelism: Parallelism::Rayon };
     let mut dg = Dg::new(&mesh, law, Rusanov, volume, bcs, params)
         .map_err(|e| e.to_string())?

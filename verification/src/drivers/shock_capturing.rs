@@ -196,6 +196,8 @@ pub struct CapturedTubeRun {
     pub flagged_elements: usize,
     /// Steps retried at half the step (limited schemes only; see [`MAX_HALVINGS`]).
     pub retries: usize,
+    /// Wall time of the run (s, one thread), set by [`run_captured_tube`].
+    pub wall_time: f64,
     /// Why the run stopped early (`None` if it reached the final time).
     pub failure: Option<String>,
 }
@@ -316,6 +318,7 @@ impl CapturedTubeRun {
             steps: 0,
             flagged_elements: 0,
             retries: 0,
+            wall_time: f64::NAN,
             failure: None,
         }
     }
@@ -329,7 +332,9 @@ pub fn capture_courant(degree: usize) -> f64 {
 /// Runs `case` with `scheme` at `degree` on `dofs / (degree + 1)` elements.
 pub fn run_captured_tube(case: &ShockTube, scheme: CaptureScheme, degree: usize, dofs: usize) -> CapturedTubeRun {
     let mut run = CapturedTubeRun::blank(case.name, scheme, degree, dofs);
+    let start = std::time::Instant::now();
     let r = integrate(case, scheme, &mut run);
+    run.wall_time = start.elapsed().as_secs_f64();
     if let Err(e) = r {
         run.failure = Some(e);
     }

@@ -20,7 +20,9 @@ mod rk_order;
 mod shock_capturing;
 mod shock_capturing_2d;
 mod shock_tubes;
+mod shock_work_precision;
 mod underexpanded_jet;
+mod underexpanded_jet_degree;
 mod work_precision;
 
 pub use adams_order::AdamsOrder;
@@ -42,7 +44,11 @@ pub use rk_order::RkOrder;
 pub use shock_capturing::ShockCapturing;
 pub use shock_capturing_2d::{ShockCapturing2d, double_mach_runs};
 pub use shock_tubes::ShockTubes;
+pub use shock_work_precision::{SEDOV_LEVELS, SOD_LEVELS, ShockWorkPrecision, sedov_settings, sod_settings};
 pub use underexpanded_jet::{JET_TIME, UnderexpandedJet, jet_case, jet_runs, log_slope};
+pub use underexpanded_jet_degree::{
+    DEGREE_STUDY_SLIT_ELEMENT, UnderexpandedJetDegree, jet_degree_case, jet_degree_runs,
+};
 pub use work_precision::WorkPrecision;
 
 use crate::drivers::{EulerCase, EulerForm, MeshSpec, ScalarCase, euler_convergence, scalar_convergence};
@@ -65,6 +71,8 @@ pub fn all() -> Vec<Box<dyn Study>> {
         Box::new(ShockCapturing),
         Box::new(ShockCapturing2d),
         Box::new(UnderexpandedJet),
+        Box::new(UnderexpandedJetDegree),
+        Box::new(ShockWorkPrecision),
         Box::new(EulerVortex),
         Box::new(EulerMms),
         Box::new(FreeStream),
