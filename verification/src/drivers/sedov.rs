@@ -131,6 +131,9 @@ fn integrate<V: VolumeIntegral<2, 4, Euler<2>>>(run: &mut SedovRun, volume: V) -
     if degree == 0 || elements == 0 {
         return Err(format!("degree {degree} and {elements} elements: both must be at least 1"));
     }
+    if !(p0 > 0.0 && p0.is_finite()) {
+        return Err(format!("background pressure {p0} must be positive and finite"));
+    }
     let law = Euler::<2>::new(IdealGas::new(1.4, kinspray::gas::R_AIR).map_err(|e| e.to_string())?);
     let length = 1.2;
     let mesh = CartesianMesh::<2>::cube(0.0, length, elements, false).build().map_err(|e| e.to_string())?;
@@ -197,4 +200,26 @@ fn integrate<V: VolumeIntegral<2, 4, Euler<2>>>(run: &mut SedovRun, volume: V) -
     }
     run.symmetry_error = sym / peak;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Bad settings are failed runs naming the parameter, before any step.
+    #[test]
+    fn bad_sedov_settings_are_failures_naming_the_parameter() {
+        for (scheme, degree, elements, p0, word) in [
+            (CaptureScheme::BlendZhangShu, 0, 8, 1e-5, "degree"),
+            (CaptureScheme::BlendZhangShu, 2, 0, 1e-5, "elements"),
+            (CaptureScheme::WeakZhangShu, 2, 8, 0.0, "background pressure"),
+            (CaptureScheme::WeakZhangShu, 2, 8, -1.0, "background pressure"),
+            (CaptureScheme::BlendZhangShu, 2, 8, f64::NAN, "background pressure"),
+            (CaptureScheme::Blend, 2, 8, 1e-5, "scheme `blend`"),
+        ] {
+            let r = run_sedov_with(scheme, degree, elements, p0);
+            let f = r.failure.unwrap_or_default();
+            assert!(f.contains(word) && r.steps == 0, "{scheme:?} N = {degree}, {elements}², p0 = {p0}: {f}");
+        }
+    }
 }
