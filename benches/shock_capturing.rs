@@ -82,6 +82,8 @@ fn benches(c: &mut Criterion) {
     let mut g = c.benchmark_group("shock_capturing_2d");
     g.sample_size(10).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2));
     let mesh = CartesianMesh::<2>::cube(-1.0, 1.0, 64, true).build().expect("mesh");
+    let mut perturbed = mesh.clone();
+    perturbed.perturb(0.2, 7).expect("perturb");
     let hg = || HennemannGassner::new(DensityTimesPressure);
     let half = || FixedBlending::new(0.5).expect("alpha");
     for (label, par) in [("1 thread", Parallelism::Serial), ("all threads", Parallelism::Rayon)] {
@@ -129,6 +131,12 @@ fn benches(c: &mut Criterion) {
             SubcellBlending::new(split, Hllc::default(), half()),
             params,
         );
+        let fv = SubcellBlending::new(split, Rusanov, half());
+        bench_rhs(&mut g, id("split+blend-all-flagged-rusanov-fv"), &mesh, fv, params);
+        // The generic subcell path (curved elements): the same blend on a perturbed mesh, against its weak form.
+        bench_rhs(&mut g, id("weak-perturbed"), &perturbed, WeakForm, params);
+        let fv = SubcellBlending::new(WeakForm, Rusanov, half());
+        bench_rhs(&mut g, id("weak+blend-all-flagged-rusanov-fv-perturbed"), &perturbed, fv, params);
         // A bare 2 MB state copy, the part of the limiter rows below that is not the limiter.
         g.bench_function(id("state-copy"), |b| {
             let (src, mut dst) = (vec![[1.0f64; 4]; 65536], vec![[0.0f64; 4]; 65536]);

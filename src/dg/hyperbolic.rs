@@ -190,7 +190,7 @@ where
     ) -> Result<(), DgError> {
         let fl = space.tensor.face_len();
         let face_job = |(i, out): (usize, &mut [[f64; NV]])| self.face_fluxes(space, u, t, i, out);
-        match space.parallelism {
+        match space.effective_parallelism() {
             Parallelism::Serial => face_flux.chunks_mut(fl).enumerate().for_each(face_job),
             Parallelism::Rayon => face_flux.par_chunks_mut(fl).enumerate().for_each(face_job),
         }
@@ -209,7 +209,7 @@ where
     ) -> Result<(), DgError> {
         let nn = space.tensor.len();
         let elem_job = |(e, out): (usize, &mut [[f64; NV]])| self.element(space, n, u, face_flux, t, e, out);
-        match space.parallelism {
+        match space.effective_parallelism() {
             Parallelism::Serial => du.chunks_mut(nn).enumerate().try_for_each(elem_job),
             Parallelism::Rayon => du.par_chunks_mut(nn).enumerate().try_for_each(elem_job),
         }
@@ -272,7 +272,7 @@ where
         out.iter_mut().for_each(|v| *v = [0.0; NV]);
         let metric = &space.geometry.metric[base..base + nn];
         let cl = self.volume.cache_len();
-        let ctx = ElementContext::new(e, &self.volume_cache[e * cl..(e + 1) * cl]);
+        let ctx = ElementContext::new(e, &self.volume_cache[e * cl..(e + 1) * cl], space.affine[e]);
         self.volume.element(&self.law, &space.ops, n, ctx, ue, metric, out);
         let lift = space.ops.inv_w_boundary;
         for f in 0..2 * D {

@@ -63,7 +63,7 @@ pub use operators::DgOperators;
 pub use parabolic::{LDG_BOUNDARY_PENALTY, LDG_STEP_FACTOR, ParabolicOperator, ViscousScheme, viscous_step_factor};
 pub use sampler::{Location, Sampler};
 pub use semidiscretization::{Dg, Semidiscretization};
-pub use space::{DgParams, DgSpace};
+pub use space::{AFFINE_METRIC_TOLERANCE, DgParams, DgSpace};
 pub use volume::{ElementContext, FluxDifferencing, VolumeIntegral, WeakForm};
 
 use serde::{Deserialize, Serialize};

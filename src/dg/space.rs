@@ -34,6 +34,30 @@ impl Default for DgParams {
     }
 }
 
+/// Relative tolerance, against the largest metric entry, within which the
+/// metric terms of an element's nodes count as one constant (the element
+/// is affine, [`DgSpace::is_affine`]). Round-off of the metric
+/// computation is about 1e-15.
+pub const AFFINE_METRIC_TOLERANCE: f64 = 1e-12;
+
+/// Whether the metric terms `metric[i][d]` of one element are the same at
+/// every node to [`AFFINE_METRIC_TOLERANCE`]; false for non-finite terms.
+#[inline(always)]
+pub(crate) fn metric_is_constant<const D: usize>(metric: &[[[f64; D]; D]]) -> bool {
+    let Some(first) = metric.first() else { return false };
+    let mut scale = 0.0f64;
+    for row in first {
+        for v in row {
+            if !v.is_finite() {
+                return false;
+            }
+            scale = scale.max(v.abs());
+        }
+    }
+    let tol = AFFINE_METRIC_TOLERANCE * scale;
+    metric.iter().all(|m| (0..D).all(|d| (0..D).all(|x| (m[d][x] - first[d][x]).abs() <= tol)))
+}
+
 /// No neighbour across a face (a boundary face) in [`DgSpace::neighbour`]'s table.
 const NO_NEIGHBOUR: u32 = u32::MAX;
 
@@ -62,6 +86,8 @@ pub struct DgSpace<const D: usize> {
     pub(crate) local_face_nodes: Vec<u32>,
     /// Per element and local face: the neighbouring element, or [`NO_NEIGHBOUR`].
     neighbours: Vec<u32>,
+    /// Per element: whether its metric terms are one constant ([`metric_is_constant`]).
+    pub(crate) affine: Vec<bool>,
     boundary_tags: Vec<String>,
     pub(crate) parallelism: Parallelism,
 }
@@ -123,6 +149,7 @@ impl<const D: usize> DgSpace<D> {
         }
         let local_face_nodes = (0..2 * D).flat_map(|f| (0..fl).map(move |k| local_face_node(f, k) as u32)).collect();
         let inv_jacobian = geometry.jacobian.iter().map(|j| 1.0 / j).collect();
+        let affine = geometry.metric.chunks(nn).map(metric_is_constant).collect();
         Ok(Self {
             ops,
             tensor,
@@ -137,6 +164,7 @@ impl<const D: usize> DgSpace<D> {
             gather_sign,
             local_face_nodes,
             neighbours,
+            affine,
             boundary_tags: mesh.boundary_tags().to_vec(),
             parallelism: params.parallelism,
         })
@@ -150,6 +178,28 @@ impl<const D: usize> DgSpace<D> {
     /// Serial or parallel evaluation.
     pub fn parallelism(&self) -> Parallelism {
         self.parallelism
+    }
+
+    /// The evaluation the operators use now: [`Self::parallelism`], except
+    /// that `Rayon` on a pool of one thread runs the serial loops (rayon's
+    /// task splitting cost 10–60 % per right-hand side there with nothing
+    /// to gain, issue #12). The results are the same either way: every
+    /// parallel loop writes disjoint data and its reductions are minima,
+    /// maxima, integer counts or the lowest failing element.
+    pub fn effective_parallelism(&self) -> Parallelism {
+        match self.parallelism {
+            Parallelism::Rayon if rayon::current_num_threads() == 1 => Parallelism::Serial,
+            p => p,
+        }
+    }
+
+    /// Whether `element`'s scaled contravariant vectors $J\mathbf a^d$ are
+    /// the same at every node to a relative [`AFFINE_METRIC_TOLERANCE`]
+    /// (an affine map: every Cartesian element); false for an element
+    /// index out of range. Kernels take cheaper paths on such elements
+    /// (the Rusanov subcell blend).
+    pub fn is_affine(&self, element: usize) -> bool {
+        self.affine.get(element).copied().unwrap_or(false)
     }
 
     /// The reference operators.

@@ -23,18 +23,26 @@ pub struct ElementContext<'a> {
     element: usize,
     cache: &'a [f64],
     weight: f64,
+    affine: bool,
 }
 
 impl<'a> ElementContext<'a> {
-    pub(crate) fn new(element: usize, cache: &'a [f64]) -> Self {
-        Self { element, cache, weight: 1.0 }
+    pub(crate) fn new(element: usize, cache: &'a [f64], affine: bool) -> Self {
+        Self { element, cache, weight: 1.0, affine }
     }
 
     /// The same element with another pre-pass slice and the weight
     /// multiplied by `factor` (how a blended volume integral calls its parts).
     #[inline(always)]
     pub fn part(&self, cache: &'a [f64], factor: f64) -> Self {
-        Self { element: self.element, cache, weight: self.weight * factor }
+        Self { element: self.element, cache, weight: self.weight * factor, affine: self.affine }
+    }
+
+    /// Whether the element's metric terms are one constant
+    /// ([`DgSpace::is_affine`]), so a kernel may take its affine path.
+    #[inline(always)]
+    pub fn is_affine(&self) -> bool {
+        self.affine
     }
 
     /// The factor the kernel multiplies its volume term by (1 unless the
@@ -83,6 +91,15 @@ pub trait VolumeIntegral<const D: usize, const NV: usize, L: ConservationLaw<D, 
         Ok(())
     }
 
+    /// The matrix $\hat D$ (row-major, $(N+1)^2$) if the volume term is
+    /// $V^d_i = \sum_m \hat D_{im}\tilde{\mathbf F}^d_m$ of the nodal
+    /// contravariant fluxes along every direction (the weak form), so a
+    /// blend can fuse its pass over the nodal fluxes with this one. Default
+    /// `None`.
+    fn nodal_flux_matrix<'a>(&self, _op: &'a DgOperators) -> Option<&'a [f64]> {
+        None
+    }
+
     /// Adds the volume term $\sum_d V^d_i$ of one element, times
     /// [`ElementContext::weight`], to `out[i]`, for
     /// its states `u` and metric terms `metric[i][d]` $= J\mathbf a^d$ at node `i`
@@ -113,6 +130,11 @@ pub struct WeakForm;
 
 impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> VolumeIntegral<D, NV, L> for WeakForm {
     #[inline(always)]
+    fn nodal_flux_matrix<'a>(&self, op: &'a DgOperators) -> Option<&'a [f64]> {
+        Some(&op.d_weak)
+    }
+
+    #[inline(always)]
     fn element<N: LineLength>(
         &self,
         law: &L,
@@ -123,31 +145,50 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> VolumeIntegral<
         metric: &[[[f64; D]; D]],
         out: &mut [[f64; NV]],
     ) {
-        let n = n.get();
-        let nn = n.pow(D as u32);
-        let weight = ctx.weight();
-        let (u, metric, out) = (&u[..nn], &metric[..nn], &mut out[..nn]);
-        let dw = &op.d_weak[..n * n];
-        // Explicit loops rather than a node closure: a closure that is not inlined
-        // would see `n` as a run-time value and lose the unrolling.
-        let (n1, n2) = (if D > 1 { n } else { 1 }, if D > 2 { n } else { 1 });
-        for i2 in 0..n2 {
-            for i1 in 0..n1 {
-                for i0 in 0..n {
-                    let m = i0 + n * (i1 + n * i2);
-                    let g = law.flux_contravariant(&u[m], &metric[m]);
-                    let mut stride = 1;
-                    for (d, md) in [i0, i1, i2].into_iter().enumerate().take(D) {
-                        let base = m - md * stride;
-                        for i in 0..n {
-                            let w = weight * dw[i * n + md];
-                            let o = &mut out[base + i * stride];
-                            for k in 0..NV {
-                                o[k] += w * g[d][k];
-                            }
+        let k = n.get();
+        scatter_nodal_fluxes(law, n, &op.d_weak[..k * k], ctx.weight(), u, metric, out);
+    }
+}
+
+/// Adds $\sum_d \sum_m s\,C_{im}\tilde{\mathbf F}^d_m$ (along each direction
+/// $d$, $m$ running over the line through $i$) of one element to `out`, for
+/// the row-major $n \times n$ matrix `c` and the scale `s`: node by node,
+/// the contravariant fluxes of node $m$ (one call of
+/// [`ConservationLaw::flux_contravariant`]) are scattered along the $D$
+/// lines through $m$, column $m$ of $C$. The weak form with $C = \hat D$;
+/// the fused subcell blend with $(1-\alpha)\hat D + \alpha B$.
+#[inline(always)]
+pub(crate) fn scatter_nodal_fluxes<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, N: LineLength>(
+    law: &L,
+    n: N,
+    c: &[f64],
+    scale: f64,
+    u: &[[f64; NV]],
+    metric: &[[[f64; D]; D]],
+    out: &mut [[f64; NV]],
+) {
+    let n = n.get();
+    let nn = n.pow(D as u32);
+    let (u, metric, out, c) = (&u[..nn], &metric[..nn], &mut out[..nn], &c[..n * n]);
+    // Explicit loops rather than a node closure: a closure that is not inlined
+    // would see `n` as a run-time value and lose the unrolling.
+    let (n1, n2) = (if D > 1 { n } else { 1 }, if D > 2 { n } else { 1 });
+    for i2 in 0..n2 {
+        for i1 in 0..n1 {
+            for i0 in 0..n {
+                let m = i0 + n * (i1 + n * i2);
+                let g = law.flux_contravariant(&u[m], &metric[m]);
+                let mut stride = 1;
+                for (d, md) in [i0, i1, i2].into_iter().enumerate().take(D) {
+                    let base = m - md * stride;
+                    for i in 0..n {
+                        let w = scale * c[i * n + md];
+                        let o = &mut out[base + i * stride];
+                        for k in 0..NV {
+                            o[k] += w * g[d][k];
                         }
-                        stride *= n;
                     }
+                    stride *= n;
                 }
             }
         }

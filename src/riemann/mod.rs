@@ -52,6 +52,16 @@ use crate::real::Real;
 pub trait NumericalFlux<const D: usize, const NV: usize, L: ConservationLaw<D, NV>>: Clone + Send + Sync {
     /// $\mathbf F^*(\mathbf u_L, \mathbf u_R, \hat{\mathbf n})$; `normal` has unit length and points from L to R.
     fn flux<T: Real>(&self, law: &L, ul: &[T; NV], ur: &[T; NV], normal: &[T; D]) -> [T; NV];
+
+    /// Whether the flux is exactly Rusanov's,
+    /// $\tfrac12(\mathbf F(\mathbf u_L) + \mathbf F(\mathbf u_R))\hat{\mathbf n} -
+    /// \tfrac12\max(\lambda_L, \lambda_R)(\mathbf u_R - \mathbf u_L)$ with
+    /// $\lambda$ the law's own [`ConservationLaw::max_wave_speed`]. Then the
+    /// subcell finite volume of [`crate::dg::shock_capturing::SubcellBlending`]
+    /// on an affine element splits into nodal fluxes and nodal wave speeds
+    /// and runs fused with the weak form. Default `false`; an implementor
+    /// that sets it `true` for any other flux gets a wrong scheme.
+    const RUSANOV_FORM: bool = false;
 }
 
 /// A symmetric, consistent two-point volume flux.

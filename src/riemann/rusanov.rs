@@ -17,6 +17,8 @@ use crate::real::Real;
 pub struct Rusanov;
 
 impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> NumericalFlux<D, NV, L> for Rusanov {
+    const RUSANOV_FORM: bool = true;
+
     #[inline(always)]
     fn flux<T: Real>(&self, law: &L, ul: &[T; NV], ur: &[T; NV], n: &[T; D]) -> [T; NV] {
         let (fl, fr) = (law.flux(ul, n), law.flux(ur, n));

@@ -351,3 +351,31 @@ fn law_is_reachable_from_the_semidiscretization() {
     assert_eq!(dg.law().variable_names(), ["u"]);
     assert_eq!(dg.fingerprint(), dg.space().fingerprint(1));
 }
+
+/// `Parallelism::Rayon` on a pool of one thread takes the serial loops
+/// (issue #12), with the same right-hand side bit for bit; on a pool of two
+/// it stays parallel, and `Serial` stays serial everywhere.
+#[test]
+fn a_one_thread_pool_runs_the_serial_loops() {
+    let mesh = square(6, true);
+    let rhs = |parallelism: Parallelism| {
+        let params = DgParams { degree: 3, parallelism };
+        let law = LinearAdvection::new([1.0, 0.5]);
+        let mut dg = Dg::new(&mesh, law, Upwind, WeakForm, BoundaryConditions::new(), params).unwrap();
+        let u = dg.project(initial);
+        let mut du = vec![[0.0]; u.len()];
+        dg.rhs(&u, 0.0, &mut du).unwrap();
+        (dg.space().effective_parallelism(), du)
+    };
+    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    let two = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+    let (serial_mode, serial) = rhs(Parallelism::Serial);
+    assert_eq!(serial_mode, Parallelism::Serial);
+    let (mode, du) = one.install(|| rhs(Parallelism::Rayon));
+    assert_eq!(mode, Parallelism::Serial);
+    assert_eq!(du, serial);
+    let (mode, du) = two.install(|| rhs(Parallelism::Rayon));
+    assert_eq!(mode, Parallelism::Rayon);
+    assert_eq!(du, serial);
+    assert_eq!(two.install(|| rhs(Parallelism::Serial)).0, Parallelism::Serial);
+}

@@ -10,7 +10,7 @@ use kinspray::dg::{
     BoundaryConditions, Dg, DgError, DgOperators, DgParams, DgSpace, Extrapolation, FluxDifferencing, Parallelism,
     StageLimiter, WeakForm,
 };
-use kinspray::equations::{Burgers, Euler, Primitive};
+use kinspray::equations::{Burgers, Euler, Primitive, WaveSpeedEstimate};
 use kinspray::gas::IdealGas;
 use kinspray::mesh::{CartesianMesh, UnstructuredMesh};
 use kinspray::riemann::{Hllc, Hlle, LocalLaxFriedrichs, NumericalFlux, Ranocha, Rusanov};
@@ -303,6 +303,54 @@ fn full_blending_is_the_subcell_finite_volume() {
             assert!((du[g][k] - expected).abs() <= 1e-13 * scale, "node {g} var {k}: {} vs {expected}", du[g][k]);
         }
     }
+}
+
+/// The Rusanov subcell blend takes its fused, nodal-parts path on affine
+/// elements (Cartesian and sheared meshes) and gives the per-interface
+/// blend of the same flux (`LocalLaxFriedrichs` with the naive speeds, which
+/// never takes the fused path) to round-off, with the weak and the split
+/// form, at α = 0.3 and 1; a perturbed mesh is not affine.
+#[test]
+fn the_fused_rusanov_blend_is_the_per_interface_blend() {
+    let cartesian = CartesianMesh::<2>::cube(0.0, 1.0, 4, true).build().unwrap();
+    let sheared = CartesianMesh::<2>::cube(0.0, 1.0, 4, false)
+        .build()
+        .unwrap()
+        .map_vertices(|x| [1.3 * x[0] + 0.4 * x[1], -0.2 * x[0] + 0.8 * x[1]])
+        .unwrap();
+    let naive = LocalLaxFriedrichs { speeds: WaveSpeedEstimate::Naive };
+    for (mesh, name) in [(&cartesian, "cartesian"), (&sheared, "sheared")] {
+        let space = DgSpace::new(mesh, DgParams { degree: 3, ..Default::default() }).unwrap();
+        assert!((0..space.n_elements()).all(|e| space.is_affine(e)), "{name}");
+        for degree in [1, 3, 5] {
+            for alpha in [0.3, 1.0] {
+                let fixed = || FixedBlending::new(alpha).unwrap();
+                let pairs = [
+                    (
+                        rhs2(mesh, SubcellBlending::new(WeakForm, Rusanov, fixed()), smooth2, degree).0,
+                        rhs2(mesh, SubcellBlending::new(WeakForm, naive, fixed()), smooth2, degree).0,
+                    ),
+                    (
+                        rhs2(mesh, SubcellBlending::new(FluxDifferencing(Ranocha), Rusanov, fixed()), smooth2, degree)
+                            .0,
+                        rhs2(mesh, SubcellBlending::new(FluxDifferencing(Ranocha), naive, fixed()), smooth2, degree).0,
+                    ),
+                ];
+                for (form, (fused, generic)) in ["weak", "split"].iter().zip(pairs) {
+                    let scale = generic.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
+                    let worst = fused
+                        .iter()
+                        .flatten()
+                        .zip(generic.iter().flatten())
+                        .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+                    assert!(worst <= 1e-12 * scale, "{name} {form} N = {degree} α = {alpha}: {worst:e} of {scale:e}");
+                }
+            }
+        }
+    }
+    let perturbed = DgSpace::new(&perturbed_square(4, true), DgParams { degree: 3, ..Default::default() }).unwrap();
+    assert!((0..perturbed.n_elements()).all(|e| !perturbed.is_affine(e)));
+    assert!(!perturbed.is_affine(perturbed.n_elements()));
 }
 
 /// The subcell finite volume keeps a uniform flow uniform on perturbed 2-D

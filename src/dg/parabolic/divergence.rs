@@ -43,7 +43,7 @@ pub(super) fn apply<const D: usize, const NV: usize, L: DiffusiveLaw<D, NV>>(
     let n_int = space.n_interior;
     let g = &space.geometry;
     // The viscous flux once per node: the faces and the volume term share it.
-    for_each_chunk(space.parallelism, flux, nn, |e, out| {
+    for_each_chunk(space.effective_parallelism(), flux, nn, |e, out| {
         for (i, f) in out.iter_mut().enumerate() {
             let node = e * nn + i;
             *f = law
@@ -63,7 +63,7 @@ pub(super) fn apply<const D: usize, const NV: usize, L: DiffusiveLaw<D, NV>>(
             .map(|f| normal_viscous_flux(&f, n).map(|v| v * scale(node)))
             .map_err(|err| space.state_error(t, node / nn, node % nn, &u[node], err.reason.to_string()))
     };
-    for_each_chunk(space.parallelism, face_flux, fl, |i, out| {
+    for_each_chunk(space.effective_parallelism(), face_flux, fl, |i, out| {
         if i < n_int {
             let (left, right) = (&space.face_nodes[2 * i * fl..], &space.face_nodes[(2 * i + 1) * fl..]);
             for k in 0..fl {
@@ -127,7 +127,7 @@ impl<const D: usize, const NV: usize> KernelJob for Divergence<'_, D, NV> {
     fn run<N: LineLength>(self, n: N) -> Self::Output {
         let Divergence { space, flux, face_flux, acc } = self;
         let nn = space.nodes_per_element();
-        for_each_chunk(space.parallelism, acc, nn, |e, out| {
+        for_each_chunk(space.effective_parallelism(), acc, nn, |e, out| {
             element(space, n, e, flux, face_flux, out);
             Ok(())
         })

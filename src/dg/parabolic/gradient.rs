@@ -33,7 +33,7 @@ pub(super) fn lift<const D: usize, const NV: usize, L: DiffusiveLaw<D, NV>>(
     let ParabolicOperator { law, scheme, bcs, w, face_w, boundary_state, left_is_side0, grad, .. } = op;
     let (law, scheme, bcs, left_is_side0) = (&*law, *scheme, &*bcs, &*left_is_side0);
     let nn = space.nodes_per_element();
-    let p = space.parallelism;
+    let p = space.effective_parallelism();
     for_each_chunk(p, w, nn, |e, we| {
         for (i, wi) in we.iter_mut().enumerate() {
             let ui = &u[e * nn + i];
@@ -99,7 +99,7 @@ impl<const D: usize, const NV: usize> KernelJob for Gradient<'_, D, NV> {
     fn run<N: LineLength>(self, n: N) -> Self::Output {
         let Gradient { space, w, face_w, grad } = self;
         let nn = space.nodes_per_element();
-        match space.parallelism {
+        match space.effective_parallelism() {
             Parallelism::Serial => {
                 grad.chunks_mut(nn).enumerate().for_each(|(e, out)| element(space, n, e, w, face_w, out))
             }

@@ -278,7 +278,7 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
     fn run<N: LineLength>(self, n: N) -> Self::Output {
         let Sense { law, sensor, space, u, t, size, residual, element } = self;
         let (nn, ops) = (space.nodes_per_element(), space.operators());
-        for_each_chunk(space.parallelism, element, 1, |e, out| {
+        for_each_chunk(space.effective_parallelism(), element, 1, |e, out| {
             let ue = &u[e * nn..(e + 1) * nn];
             let data = ElementData { size: size[e], residual: residual.get(e).copied().unwrap_or([0.0; NV]) };
             let v = sensor
@@ -447,7 +447,7 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
             }
         }
         let (n, xi, corner) = (ops.n(), &ops.nodes, &*corner);
-        for_each_chunk(space.parallelism, node, nn, |e, out| {
+        for_each_chunk(space.effective_parallelism(), node, nn, |e, out| {
             let ce = &corner[e * corners..(e + 1) * corners];
             for_each_tensor_node::<D>(n, |m, idx| {
                 // Nested linear interpolation, one direction at a time: exact

@@ -324,7 +324,7 @@ pub(super) fn add_volume_residual<const D: usize, const NV: usize, L: Conservati
     let (n, nn) = (ops.n(), space.nodes_per_element());
     let (dm, w) = (ops.d(), ops.weights());
     let g = &space.geometry;
-    crate::dg::parabolic::for_each_chunk(space.parallelism, out, 1, |e, r| {
+    crate::dg::parabolic::for_each_chunk(space.effective_parallelism(), out, 1, |e, r| {
         let base = e * nn;
         let (ue, metric) = (&u[base..base + nn], &g.metric[base..base + nn]);
         VOLUME_SCRATCH.with_borrow_mut(|scratch| {

@@ -37,6 +37,7 @@ mod artificial_viscosity;
 mod hartmann;
 mod indicator;
 mod persson_peraire;
+mod subcell_affine;
 mod subcell_blending;
 mod zhang_shu;
 

@@ -26,8 +26,17 @@
 //! The element mean update does not depend on $\alpha$, so with the
 //! [`super::ZhangShuLimiter`] the blended scheme keeps the positivity of
 //! the element means that the limiter needs (see [`super`]).
+//!
+//! With the [`crate::riemann::Rusanov`] subcell flux on an affine element
+//! (constant metric terms: every Cartesian element) the finite volume runs
+//! in nodal parts, fused with the weak form when that is the high-order
+//! part (the private `subcell_affine` kernel: the same scheme up to
+//! round-off, one flux per node instead of two per subcell interface).
+//! Other fluxes, curved elements and degrees above 5 take the
+//! per-interface loop below.
 
 use super::BlendingIndicator;
+use super::subcell_affine::{FUSED_MAX_LINE, rusanov_subcell_affine};
 use crate::dg::kernel::{KernelJob, LineLength, dispatch};
 use crate::dg::{DgError, DgOperators, DgSpace, ElementContext, Parallelism, VolumeIntegral};
 use crate::equations::ConservationLaw;
@@ -144,6 +153,16 @@ where
     ) {
         // No pre-pass value (a context built by hand): the high-order scheme.
         let alpha = ctx.cache().first().copied().unwrap_or(0.0);
+        // A Rusanov subcell flux on an affine element: nodal parts, fused with the weak form.
+        if alpha > 0.0 && F::RUSANOV_FORM && ctx.is_affine() && n.get() <= FUSED_MAX_LINE {
+            let fused = if alpha < 1.0 { self.high.nodal_flux_matrix(op) } else { None };
+            if fused.is_none() && alpha < 1.0 {
+                self.high.element(law, op, n, ctx.part(&[], 1.0 - alpha), u, metric, out);
+            }
+            let high = fused.map(|d| (d, ctx.weight() * (1.0 - alpha)));
+            rusanov_subcell_affine(law, op, n, high, ctx.weight() * alpha, u, metric, out);
+            return;
+        }
         if alpha < 1.0 {
             self.high.element(law, op, n, ctx.part(&[], 1.0 - alpha), u, metric, out);
         }
@@ -185,7 +204,7 @@ where
             (Err(x), _) | (_, Err(x)) => Err(x),
             _ => Ok(()),
         };
-        match space.parallelism() {
+        match space.effective_parallelism() {
             Parallelism::Serial => self.cache.chunks_mut(BLENDING_CACHE_LEN).enumerate().map(job).fold(Ok(()), first),
             Parallelism::Rayon => {
                 self.cache.par_chunks_mut(BLENDING_CACHE_LEN).enumerate().map(job).reduce(|| Ok(()), first)

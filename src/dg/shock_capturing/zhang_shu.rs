@@ -350,7 +350,7 @@ impl<const D: usize, const NV: usize> StageLimiter<D, NV> for ZhangShuLimiter<D>
             (Err(x), Err(y)) => Err(if x.0 <= y.0 { x } else { y }),
             (Err(x), _) | (_, Err(x)) => Err(x),
         };
-        let total = match space.parallelism() {
+        let total = match space.effective_parallelism() {
             Parallelism::Serial => u.chunks_mut(nn).enumerate().map(job).fold(Ok(Bounds::EMPTY), pick),
             Parallelism::Rayon => u.par_chunks_mut(nn).enumerate().map(job).reduce(|| Ok(Bounds::EMPTY), pick),
         };

@@ -179,7 +179,9 @@ fn integrate(run: &mut DoubleMachRun, samples: usize) -> Result<(), String> {
     let mut bounds = u.iter().fold((f64::INFINITY, f64::INFINITY), |b, c| (b.0.min(c[0]), b.1.min(law.pressure(c))));
     let courant = capture_courant(degree);
     let result =
-        march_bounded(&mut dg, &mut u, (DOUBLE_MACH_END, courant), &mut run.retries, &mut bounds, |c| law.pressure(c));
+        march_bounded(&mut dg, &mut u, (DOUBLE_MACH_END, courant, usize::MAX), &mut run.retries, &mut bounds, |c| {
+            law.pressure(c)
+        });
     (run.min_density, run.min_pressure) = bounds;
     run.steps = result?;
     run.finished = true;

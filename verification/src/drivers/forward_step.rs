@@ -178,7 +178,9 @@ fn integrate(run: &mut ForwardStepRun, samples: usize) -> Result<(), String> {
     let mut bounds = (1.4f64, 1.0f64);
     let courant = capture_courant(degree);
     let result =
-        march_bounded(&mut dg, &mut u, (FORWARD_STEP_END, courant), &mut run.retries, &mut bounds, |c| law.pressure(c));
+        march_bounded(&mut dg, &mut u, (FORWARD_STEP_END, courant, usize::MAX), &mut run.retries, &mut bounds, |c| {
+            law.pressure(c)
+        });
     (run.min_density, run.min_pressure) = bounds;
     run.steps = result?;
     run.finished = true;

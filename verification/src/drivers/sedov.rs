@@ -82,6 +82,13 @@ pub struct SedovRun {
     pub failure: Option<String>,
 }
 
+/// The most time steps a Sedov run may take before it fails naming the
+/// time it reached: about 7 times the longest run that does not collapse
+/// (`blend-zs`, N = 3 on 128², 14 492 steps). `weak-zs` at N = 3 on 16²
+/// took 4.9e6 steps (67 min of the work–precision study) without it; it
+/// now stops after about 80 s as a failed run.
+pub const SEDOV_STEP_BUDGET: usize = 100_000;
+
 /// Runs the Sedov blast with `blend-zs` at `degree` on `elements`² elements with background pressure `p0`.
 pub fn run_sedov(degree: usize, elements: usize, p0: f64) -> SedovRun {
     run_sedov_with(CaptureScheme::BlendZhangShu, degree, elements, p0)
@@ -154,9 +161,14 @@ fn integrate<V: VolumeIntegral<2, 4, Euler<2>>>(run: &mut SedovRun, volume: V) -
         law.conservative(&Primitive { density: 1.0, velocity: [0.0, 0.0], pressure: p0 + g1 * amplitude * shape(x) })
     });
     let mut bounds = u.iter().fold((f64::INFINITY, f64::INFINITY), |b, c| (b.0.min(c[0]), b.1.min(law.pressure(c))));
-    run.steps = march_bounded(&mut dg, &mut u, (1.0, capture_courant(degree)), &mut run.retries, &mut bounds, |c| {
-        law.pressure(c)
-    })?;
+    run.steps = march_bounded(
+        &mut dg,
+        &mut u,
+        (1.0, capture_courant(degree), SEDOV_STEP_BUDGET),
+        &mut run.retries,
+        &mut bounds,
+        |c| law.pressure(c),
+    )?;
     (run.min_density, run.min_pressure) = bounds;
     // Shock radius: radial bins of a quarter node spacing, outermost bin reaching half-way to the peak.
     let x = dg.space().node_coordinates();

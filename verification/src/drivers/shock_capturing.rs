@@ -260,12 +260,16 @@ pub(crate) fn limited_step<S: OdeSystem, const NV: usize>(
 
 /// Marches `u` from `t = 0` to `t_end` with SSP RK3 steps of `courant` times
 /// `max_dt`, each a [`limited_step`] with retries (counted in `retries`);
-/// `after_step` sees every accepted state. Returns the number of steps.
+/// `after_step` sees every accepted state. Returns the number of steps; a
+/// march that would need more than `max_steps` fails naming the time, the
+/// end time and the next step.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn march_limited<const D: usize, const NV: usize, H: SpatialOperator<D, NV>>(
     dg: &mut Semidiscretization<D, NV, H>,
     u: &mut [[f64; NV]],
     t_end: f64,
     courant: f64,
+    max_steps: usize,
     retries: &mut usize,
     mut after_step: impl FnMut(&[[f64; NV]]),
 ) -> Result<usize, String> {
@@ -274,6 +278,11 @@ pub(crate) fn march_limited<const D: usize, const NV: usize, H: SpatialOperator<
     let mut start = u.to_vec();
     while t_end - t > 1e-12 * t_end.max(1.0) {
         let dt = (courant * dg.max_dt(u, t, 1.0).map_err(|e| e.to_string())?).min(t_end - t);
+        if steps >= max_steps {
+            return Err(format!(
+                "step budget of {max_steps} steps exhausted at t = {t:.6e} of {t_end:.6e} (next step {dt:.3e})"
+            ));
+        }
         t += limited_step(&mut rk, dg, t, (u, &mut start), dt, true, retries)?;
         steps += 1;
         after_step(u);
@@ -281,17 +290,18 @@ pub(crate) fn march_limited<const D: usize, const NV: usize, H: SpatialOperator<
     Ok(steps)
 }
 
-/// [`march_limited`] that lowers `bounds` to the smallest nodal density and
-/// `pressure` of every accepted state (kept when the march fails).
+/// [`march_limited`] to `t_end` at `courant` in at most `max_steps` steps
+/// that lowers `bounds` to the smallest nodal density and `pressure` of
+/// every accepted state (kept when the march fails).
 pub(crate) fn march_bounded<const D: usize, const NV: usize, H: SpatialOperator<D, NV>>(
     dg: &mut Semidiscretization<D, NV, H>,
     u: &mut [[f64; NV]],
-    (t_end, courant): (f64, f64),
+    (t_end, courant, max_steps): (f64, f64, usize),
     retries: &mut usize,
     bounds: &mut (f64, f64),
     pressure: impl Fn(&[f64; NV]) -> f64,
 ) -> Result<usize, String> {
-    march_limited(dg, u, t_end, courant, retries, |u| {
+    march_limited(dg, u, t_end, courant, max_steps, retries, |u| {
         for c in u {
             bounds.0 = bounds.0.min(c[0]);
             bounds.1 = bounds.1.min(pressure(c));

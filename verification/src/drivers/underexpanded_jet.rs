@@ -307,8 +307,9 @@ fn integrate(run: &mut JetRun) -> Result<(), String> {
     let mut subsonic = 0;
     for k in 0..=samples {
         let span = if k == 0 { half } else { half / samples as f64 };
-        let result =
-            march_bounded(&mut dg, &mut u, (span, courant), &mut run.retries, &mut bounds, |c| law.pressure(c));
+        let result = march_bounded(&mut dg, &mut u, (span, courant, usize::MAX), &mut run.retries, &mut bounds, |c| {
+            law.pressure(c)
+        });
         (run.min_density, run.min_pressure) = bounds;
         run.steps += result?;
         if k == 0 {

@@ -86,7 +86,8 @@ pub fn sedov_settings(quick: bool) -> Vec<(CaptureScheme, usize, usize)> {
         (b, 3, 64),
         (b, 3, 128),
         // `weak-zs` only on the coarser meshes (the limiter alone holding the blast): even so,
-        // N = 3 on 16² takes 4.9 M steps, about 67 min of the study's 98 (the step collapses).
+        // N = 3 on 16² took 4.9 M steps, about 67 min of the study's 98 (the step collapses);
+        // `SEDOV_STEP_BUDGET` now stops it as a failed run after 1e5 steps.
         (w, 1, 32),
         (w, 3, 16),
         (w, 3, 32),

@@ -1,0 +1,209 @@
+//! The subcell finite volume of [`super::SubcellBlending`] with a Rusanov
+//! flux on an affine element, split into nodal parts and fused with the
+//! weak form.
+//!
+//! On an element whose scaled contravariant vectors $J\mathbf a^d$ are the
+//! same at every node (an affine map: every Cartesian element, every
+//! straight-sided parallelogram or parallelepiped), the subcell normals
+//! $\mathbf n_k$ of [`super::SubcellBlending`] are that constant vector, so
+//! a subcell interface flux of Rusanov form
+//! $$\hat{\mathbf F}_{k-1/2} = \tfrac12\big(\tilde{\mathbf F}^d_{k-1} + \tilde{\mathbf F}^d_k\big) -
+//! \tfrac12\max(\lambda^d_{k-1}, \lambda^d_k)\,(\mathbf u_k - \mathbf u_{k-1}),\qquad
+//! \tilde{\mathbf F}^d_m = \mathbf F(\mathbf u_m)\,J\mathbf a^d,\quad
+//! \lambda^d_m = \lambda_{\max}(\mathbf u_m, J\mathbf a^d),$$
+//! is made of values of single nodes: the contravariant flux the weak form
+//! already evaluates, and one wave speed per node and direction. Its
+//! central part is linear in the nodal fluxes, $V^{\text{FV,c}}_i = \sum_m
+//! B_{im}\tilde{\mathbf F}^d_m$ with the bidiagonal-difference matrix
+//! $$B_{i,i+1} = \frac{1}{2w_i}\ (i < N),\quad B_{i,i-1} = -\frac{1}{2w_i}\ (i > 0),\quad
+//! B_{ii} = \frac{[i < N] - [i > 0]}{2w_i},$$
+//! so the blended volume term is one pass over the nodal fluxes with the
+//! matrix $(1-\alpha)\hat D + \alpha B$ ($\hat D$ the weak-form derivative)
+//! plus the dissipation $-\tfrac12\alpha\lambda(\mathbf u_k - \mathbf
+//! u_{k-1})$ on the subcell interfaces. The generic path evaluates two
+//! physical fluxes, two wave speeds and a subcell normal per interface
+//! instead (24 interfaces per element in 2-D at $N = 3$, against 16 nodes).
+//!
+//! It is the same scheme as the generic path up to round-off: the
+//! difference is the order of the floating-point operations and, where the
+//! metric terms of the nodes differ by round-off (a Cartesian mesh's
+//! metric is computed by differentiating the map), which node's value
+//! stands for the constant. Tested against the generic path on affine
+//! elements in 1-D, 2-D and 3-D at degrees 1–5. Curved elements, other
+//! fluxes and degrees above 5 take the generic path.
+//!
+//! The split of the Rusanov flux (Rusanov 1961, see [`crate::riemann::Rusanov`])
+//! into a central and a dissipative part is the textbook one; the fusion
+//! with the weak form is this library's.
+
+use crate::dg::DgOperators;
+use crate::dg::kernel::LineLength;
+use crate::dg::volume::scatter_nodal_fluxes;
+use crate::equations::ConservationLaw;
+
+/// The largest line length (degree 5) of the fused kernel; above it the
+/// generic path runs (its matrices live on the stack).
+pub(crate) const FUSED_MAX_LINE: usize = 6;
+
+/// Adds, on one affine element with at most [`FUSED_MAX_LINE`] nodes per
+/// direction, `fv_weight` times the Rusanov subcell finite volume and, if
+/// `high` is `Some((d_weak, weight))`, `weight` times the weak-form volume
+/// term with the derivative matrix `d_weak` (row-major, `n × n`) to `out`
+/// (see the module documentation).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn rusanov_subcell_affine<const D: usize, const NV: usize, L, N>(
+    law: &L,
+    op: &DgOperators,
+    n: N,
+    high: Option<(&[f64], f64)>,
+    fv_weight: f64,
+    u: &[[f64; NV]],
+    metric: &[[[f64; D]; D]],
+    out: &mut [[f64; NV]],
+) where
+    L: ConservationLaw<D, NV>,
+    N: LineLength,
+{
+    let len = n;
+    let n = n.get();
+    debug_assert!(n <= FUSED_MAX_LINE);
+    let nn = n.pow(D as u32);
+    let (u, metric, out) = (&u[..nn], &metric[..nn], &mut out[..nn]);
+    let w = &op.weights[..n];
+    // The nodal-flux matrix (1 - α) D̂ + α B, weights included.
+    let mut c = [0.0; FUSED_MAX_LINE * FUSED_MAX_LINE];
+    if let Some((dw, a)) = high {
+        for (ci, di) in c.iter_mut().zip(&dw[..n * n]) {
+            *ci = a * di;
+        }
+    }
+    for i in 0..n {
+        let h = 0.5 * fv_weight / w[i];
+        if i + 1 < n {
+            c[i * n + i] += h;
+            c[i * n + i + 1] += h;
+        }
+        if i > 0 {
+            c[i * n + i] -= h;
+            c[i * n + i - 1] -= h;
+        }
+    }
+    // Nodal fluxes scattered along the lines through each node (as the weak form).
+    scatter_nodal_fluxes(law, len, &c[..n * n], 1.0, u, metric, out);
+    // The dissipation on the interior subcell interfaces, line by line.
+    let mut s = 1;
+    for d in 0..D {
+        for o in 0..nn / (s * n) {
+            for inner in 0..s {
+                let start = o * s * n + inner;
+                let mut lambda_left = law.max_wave_speed(&u[start], &metric[start][d]);
+                for k in 1..n {
+                    let (l, r) = (start + (k - 1) * s, start + k * s);
+                    let lambda_right = law.max_wave_speed(&u[r], &metric[r][d]);
+                    let lambda = 0.5 * fv_weight * lambda_left.max(lambda_right);
+                    lambda_left = lambda_right;
+                    let (a, b) = (lambda / w[k - 1], lambda / w[k]);
+                    let (ul, ur) = (u[l], u[r]);
+                    for v in 0..NV {
+                        let jump = ur[v] - ul[v];
+                        out[l][v] -= a * jump;
+                        out[r][v] += b * jump;
+                    }
+                }
+            }
+        }
+        s *= n;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dg::ElementContext;
+    use crate::dg::kernel::Dynamic;
+    use crate::dg::shock_capturing::subcell_blending::subcell_finite_volume;
+    use crate::dg::space::metric_is_constant;
+    use crate::dg::{VolumeIntegral, WeakForm};
+    use crate::equations::{Euler, Primitive};
+    use crate::gas::IdealGas;
+    use crate::riemann::Rusanov;
+    use proptest::prelude::*;
+
+    /// An Euler state at node `i` of a smooth but non-trivial field (SI magnitudes).
+    fn state<const D: usize, const NV: usize>(law: &Euler<D>, i: usize, seed: f64) -> [f64; NV] {
+        let s = (1.7 * i as f64 + seed).sin();
+        let velocity = std::array::from_fn(|d| 300.0 * (0.9 * i as f64 + seed * (d + 1) as f64).cos());
+        law.conservative(&Primitive {
+            density: 1.0 + 0.6 * s,
+            velocity,
+            pressure: 1e5 * (1.0 + 0.5 * (2.3 * i as f64).cos()),
+        })
+    }
+
+    /// The fused kernel against the generic weak form plus generic subcell
+    /// finite volume on one affine element with metric `ja` at every node.
+    fn compare<const D: usize, const NV: usize>(degree: usize, alpha: f64, ja: [[f64; D]; D], seed: f64) {
+        let law = Euler::<D>::new(IdealGas::AIR);
+        let op = DgOperators::new(degree).unwrap();
+        let n = op.n();
+        let nn = n.pow(D as u32);
+        let u: Vec<[f64; NV]> = (0..nn).map(|i| state(&law, i, seed)).collect();
+        let metric = vec![ja; nn];
+        assert!(metric_is_constant(&metric));
+        let mut fused = vec![[0.0; NV]; nn];
+        let high = (alpha < 1.0).then(|| (op.d_weak(), 1.0 - alpha));
+        rusanov_subcell_affine(&law, &op, Dynamic(n), high, alpha, &u, &metric, &mut fused);
+        let mut generic = vec![[0.0; NV]; nn];
+        let ctx = ElementContext::new(0, &[], true).part(&[], 1.0 - alpha);
+        VolumeIntegral::<D, NV, Euler<D>>::element(&WeakForm, &law, &op, Dynamic(n), ctx, &u, &metric, &mut generic);
+        subcell_finite_volume(&law, &Rusanov, &op, Dynamic(n), alpha, &u, &metric, &mut generic);
+        // Scale: the largest nodal flux over the smallest weight.
+        let scale = u
+            .iter()
+            .map(|ui| law.flux_contravariant(ui, &ja).iter().flatten().fold(0.0f64, |a, v| a.max(v.abs())))
+            .fold(0.0, f64::max)
+            / op.weights().iter().fold(f64::INFINITY, |a, &w| a.min(w));
+        for i in 0..nn {
+            for k in 0..NV {
+                let diff = (fused[i][k] - generic[i][k]).abs();
+                assert!(
+                    diff <= 1e-13 * scale,
+                    "D={D} N={degree} α={alpha} node {i} var {k}: fused {} generic {}",
+                    fused[i][k],
+                    generic[i][k]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_perturbed_metric_is_not_constant() {
+        let mut metric = vec![[[2.0, 0.5], [-0.1, 1.5]]; 9];
+        assert!(metric_is_constant(&metric));
+        metric[4][1][0] += 1e-9;
+        assert!(!metric_is_constant(&metric));
+        metric[4][1][0] = f64::NAN;
+        assert!(!metric_is_constant(&metric));
+        assert!(!metric_is_constant::<2>(&[]));
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+
+        /// Fused and generic paths agree to round-off on affine elements
+        /// (sheared, rotated, stretched) in 1-D, 2-D and 3-D at degrees 1-5,
+        /// for every α in (0, 1], including α = 1 (no weak form).
+        #[test]
+        fn fused_kernel_is_the_generic_blend(
+            degree in 1usize..=5,
+            alpha in prop_oneof![Just(1.0), 1e-3f64..1.0],
+            a in 0.5f64..3.0, b in -0.8f64..0.8, c in -0.8f64..0.8, e in 0.5f64..3.0,
+            seed in -3.0f64..3.0,
+        ) {
+            compare::<1, 3>(degree, alpha, [[a]], seed);
+            compare::<2, 4>(degree, alpha, [[a, b], [c, e]], seed);
+            compare::<3, 5>(degree, alpha, [[a, b, 0.1], [c, e, -0.2], [0.3, b, a + e]], seed);
+        }
+    }
+}
