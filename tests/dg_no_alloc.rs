@@ -186,6 +186,24 @@ fn shock_capturing_does_not_allocate() {
             }
         });
         assert!(ok(n), "{par:?}: blending allocated {n} times in {CALLS} RHS evaluations");
+        // The fused Rusanov path of an affine (Cartesian) mesh, weak form, every element blended.
+        {
+            use kinspray::dg::WeakForm;
+            use kinspray::dg::shock_capturing::FixedBlending;
+            use kinspray::riemann::Rusanov;
+            let cube = CartesianMesh::<3>::cube(0.0, 1.0, 3, false).build().unwrap();
+            let bcs = BoundaryConditions::new().with_all(cube.boundary_tags(), || Extrapolation);
+            let vol = SubcellBlending::new(WeakForm, Rusanov, FixedBlending::new(0.5).unwrap());
+            let mut fused = Dg::new(&cube, law, Rusanov, vol, bcs, params).unwrap();
+            assert!(fused.space().is_affine(0));
+            fused.rhs(&u, 0.0, &mut du).unwrap();
+            let n = count(|| {
+                for _ in 0..CALLS {
+                    fused.rhs(&u, 0.0, &mut du).unwrap();
+                }
+            });
+            assert!(ok(n), "{par:?}: the fused Rusanov blend allocated {n} times in {CALLS} RHS evaluations");
+        }
         // Artificial viscosity (sensor, vertex maximum, second-order term) and its step limit,
         // with the modal sensor and with the interface residual (on a state with face jumps).
         {

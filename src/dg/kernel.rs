@@ -54,3 +54,20 @@ pub fn dispatch<J: KernelJob>(n: usize, job: J) -> J::Output {
         n => job.run(Dynamic(n)),
     }
 }
+
+/// Calls `f(d, start, stride)` for every line of an element with `n` nodes
+/// per direction in `D` directions (tensor ordering): the line along
+/// direction `d` through the nodes `start + k * stride`, `k = 0..n`.
+#[inline(always)]
+pub(crate) fn for_each_line<const D: usize>(n: usize, mut f: impl FnMut(usize, usize, usize)) {
+    let nn = n.pow(D as u32);
+    let mut stride = 1;
+    for d in 0..D {
+        for outer in 0..nn / (stride * n) {
+            for inner in 0..stride {
+                f(d, outer * stride * n + inner, stride);
+            }
+        }
+        stride *= n;
+    }
+}

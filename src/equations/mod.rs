@@ -53,6 +53,18 @@ pub trait ConservationLaw<const D: usize, const NV: usize>: Clone + Send + Sync 
     /// (scales with $|\mathbf n|$).
     fn max_wave_speed<T: Real>(&self, u: &[T; NV], normal: &[T; D]) -> T;
 
+    /// A velocity $\mathbf v$ and a speed $c$ with
+    /// [`max_wave_speed`](Self::max_wave_speed)$(\mathbf u, \mathbf n) = |\mathbf v\cdot\mathbf n| + c\,|\mathbf n|$
+    /// for every $\mathbf n$ (to round-off), if the law's largest wave
+    /// speed has that form: kernels that need it along several directions
+    /// then pay one evaluation per node. Default `None` (kernels call
+    /// `max_wave_speed` per direction); Euler and Navier–Stokes give the
+    /// flow velocity and the sound speed.
+    #[inline(always)]
+    fn wave_speed_parts<T: Real>(&self, _u: &[T; NV]) -> Option<([T; D], T)> {
+        None
+    }
+
     /// Whether the state is admissible (finite by default; Euler adds
     /// positivity of density and pressure).
     fn check_state<T: Real>(&self, u: &[T; NV]) -> Result<(), StateError> {

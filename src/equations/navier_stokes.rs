@@ -111,6 +111,10 @@ impl<const D: usize, const NV: usize, V: ViscosityLaw + Clone> ConservationLaw<D
         self.euler.max_wave_speed(u, normal)
     }
     #[inline(always)]
+    fn wave_speed_parts<T: Real>(&self, u: &[T; NV]) -> Option<([T; D], T)> {
+        self.euler.wave_speed_parts(u)
+    }
+    #[inline(always)]
     fn check_state<T: Real>(&self, u: &[T; NV]) -> Result<(), StateError> {
         self.euler.check_state(u)
     }

@@ -116,6 +116,29 @@ fn eigenvectors_diagonalise_the_flux_jacobian() {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(200))]
 
+    /// The wave-speed parts (velocity, sound speed) give the largest wave
+    /// speed along any vector, of any length, in 1-D, 2-D and 3-D.
+    #[test]
+    fn wave_speed_parts_give_the_max_wave_speed(
+        a in -4.0f64..4.0, b in -5.0f64..5.0, mach in -50.0f64..50.0,
+        th in 0.0f64..std::f64::consts::PI, ph in 0.0f64..std::f64::consts::TAU,
+        n in prop::array::uniform3(-3.0f64..3.0),
+    ) {
+        fn check<const D: usize, const NV: usize>(u: [f64; NV], n: [f64; D], e: &Euler<D>) -> Result<(), TestCaseError> {
+            let (v, c) = e.wave_speed_parts(&u).expect("Euler splits its wave speed");
+            let norm = n.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let split = v.iter().zip(&n).map(|(a, b)| a * b).sum::<f64>().abs() + c * norm;
+            let direct = e.max_wave_speed(&u, &n);
+            prop_assert!((split - direct).abs() <= 1e-13 * direct.abs().max(f64::MIN_POSITIVE), "D = {D}: {split} vs {direct}");
+            Ok(())
+        }
+        let dir = unit3(th, ph);
+        let (e1, e2, e3) = (Euler::<1>::new(GAS), Euler::<2>::new(GAS), Euler::<3>::new(GAS));
+        check::<1, 3>(state(&e1, a, b, mach, [1.0]), [n[0]], &e1)?;
+        check::<2, 4>(state(&e2, a, b, mach, [dir[0], dir[1]]), [n[0], n[1]], &e2)?;
+        check::<3, 5>(state(&e3, a, b, mach, dir), n, &e3)?;
+    }
+
     #[test]
     fn consistency_conservation_and_rotational_invariance_2d(
         a in -4.0f64..4.0, b in -5.0f64..5.0, m1 in -50.0f64..50.0, m2 in -50.0f64..50.0,

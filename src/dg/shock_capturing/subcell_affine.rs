@@ -37,7 +37,7 @@
 //! with the weak form is this library's.
 
 use crate::dg::DgOperators;
-use crate::dg::kernel::LineLength;
+use crate::dg::kernel::{LineLength, for_each_line};
 use crate::dg::volume::scatter_nodal_fluxes;
 use crate::equations::ConservationLaw;
 
@@ -91,29 +91,47 @@ pub(crate) fn rusanov_subcell_affine<const D: usize, const NV: usize, L, N>(
     }
     // Nodal fluxes scattered along the lines through each node (as the weak form).
     scatter_nodal_fluxes(law, len, &c[..n * n], 1.0, u, metric, out);
-    // The dissipation on the interior subcell interfaces, line by line.
-    let mut s = 1;
-    for d in 0..D {
-        for o in 0..nn / (s * n) {
-            for inner in 0..s {
-                let start = o * s * n + inner;
-                let mut lambda_left = law.max_wave_speed(&u[start], &metric[start][d]);
-                for k in 1..n {
-                    let (l, r) = (start + (k - 1) * s, start + k * s);
-                    let lambda_right = law.max_wave_speed(&u[r], &metric[r][d]);
-                    let lambda = 0.5 * fv_weight * lambda_left.max(lambda_right);
-                    lambda_left = lambda_right;
-                    let (a, b) = (lambda / w[k - 1], lambda / w[k]);
-                    let (ul, ur) = (u[l], u[r]);
-                    for v in 0..NV {
-                        let jump = ur[v] - ul[v];
-                        out[l][v] -= a * jump;
-                        out[r][v] += b * jump;
-                    }
+    with_speeds::<D, _>(nn, |lambda| {
+        // The largest wave speed of each node along each J a^d: one evaluation per node if the law splits it.
+        let norms: [f64; D] = std::array::from_fn(|d| metric[0][d].iter().map(|v| v * v).sum::<f64>().sqrt());
+        for m in 0..nn {
+            lambda[m] = match law.wave_speed_parts(&u[m]) {
+                Some((v, c)) => std::array::from_fn(|d| {
+                    let vn: f64 = (0..D).map(|x| v[x] * metric[m][d][x]).sum();
+                    vn.abs() + c * norms[d]
+                }),
+                None => std::array::from_fn(|d| law.max_wave_speed(&u[m], &metric[m][d])),
+            };
+        }
+        // The dissipation on the interior subcell interfaces, line by line.
+        for_each_line::<D>(n, |d, start, s| {
+            for k in 1..n {
+                let (l, r) = (start + (k - 1) * s, start + k * s);
+                let lam = 0.5 * fv_weight * lambda[l][d].max(lambda[r][d]);
+                let (a, b) = (lam / w[k - 1], lam / w[k]);
+                let (ul, ur) = (u[l], u[r]);
+                for v in 0..NV {
+                    let jump = ur[v] - ul[v];
+                    out[l][v] -= a * jump;
+                    out[r][v] += b * jump;
                 }
             }
-        }
-        s *= n;
+        });
+    });
+}
+
+/// Runs `f` on a zeroed stack buffer of `len` wave-speed rows (at most
+/// [`FUSED_MAX_LINE`]³), from the smallest of three size classes, so that
+/// a 2-D element does not clear the 3-D buffer.
+#[inline(always)]
+fn with_speeds<const D: usize, R>(len: usize, f: impl FnOnce(&mut [[f64; D]]) -> R) -> R {
+    const MAX: usize = FUSED_MAX_LINE * FUSED_MAX_LINE * FUSED_MAX_LINE;
+    if len <= 16 {
+        f(&mut [[0.0; D]; 16][..len])
+    } else if len <= 64 {
+        f(&mut [[0.0; D]; 64][..len])
+    } else {
+        f(&mut [[0.0; D]; MAX][..len])
     }
 }
 

@@ -377,6 +377,18 @@ impl<const D: usize, const NV: usize> ConservationLaw<D, NV> for Euler<D> {
         std::array::from_fn(|d| flux_along(u, &metric[d], p, inv))
     }
 
+    /// $\mathbf v = \rho\mathbf v/\rho$ and $c = \sqrt{\gamma p/\rho}$ (one division, one root).
+    #[inline(always)]
+    fn wave_speed_parts<T: Real>(&self, u: &[T; NV]) -> Option<([T; D], T)> {
+        let inv = T::one() / u[0];
+        let mut m2 = T::zero();
+        for d in 0..D {
+            m2 += u[1 + d] * u[1 + d];
+        }
+        let p = T::c(self.gamma() - 1.0) * (u[D + 1] - T::c(0.5) * m2 * inv);
+        Some((std::array::from_fn(|d| u[1 + d] * inv), (T::c(self.gamma()) * p * inv).sqrt()))
+    }
+
     #[inline(always)]
     fn max_wave_speed<T: Real>(&self, u: &[T; NV], n: &[T; D]) -> T {
         let p = self.pressure(u);
