@@ -405,6 +405,18 @@ fn blending_is_conservative() {
     let mut dg = dg2(&mesh, vol, 3);
     dg.rhs(&u, 0.0, &mut du).unwrap();
     assert_conserves(dg.space(), &du, "alpha = 1");
+    // The Rusanov subcell flux (its nodal-parts kernel on these curved elements), against the
+    // per-interface loop of the same flux (LLF with the naive speeds) and for conservation.
+    let naive = LocalLaxFriedrichs { speeds: WaveSpeedEstimate::Naive };
+    for alpha in [0.4, 1.0] {
+        let fixed = || FixedBlending::new(alpha).unwrap();
+        let (nodal, dg) = rhs2(&mesh, SubcellBlending::new(WeakForm, Rusanov, fixed()), jump, 3);
+        assert_conserves(dg.space(), &nodal, "Rusanov, curved kernel");
+        let (generic, _) = rhs2(&mesh, SubcellBlending::new(WeakForm, naive, fixed()), jump, 3);
+        let scale = generic.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
+        let worst = nodal.iter().flatten().zip(generic.iter().flatten()).fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+        assert!(worst <= 1e-12 * scale, "α = {alpha}: {worst:e} of {scale:e}");
+    }
 }
 
 /// sum of w J du over the (periodic) mesh vanishes to round-off for every variable.

@@ -37,8 +37,8 @@ mod artificial_viscosity;
 mod hartmann;
 mod indicator;
 mod persson_peraire;
-mod subcell_affine;
 mod subcell_blending;
+mod subcell_rusanov;
 mod zhang_shu;
 
 pub use artificial_viscosity::{

@@ -30,14 +30,14 @@
 //! With the [`crate::riemann::Rusanov`] subcell flux on an affine element
 //! (constant metric terms: every Cartesian element) the finite volume runs
 //! in nodal parts, fused with the weak form when that is the high-order
-//! part (the private `subcell_affine` kernel: the same scheme up to
+//! part (the private `subcell_rusanov` kernels: the same scheme up to
 //! round-off, one flux per node instead of two per subcell interface).
 //! Other fluxes, curved elements and degrees above 5 take the
 //! per-interface loop below.
 
 use super::BlendingIndicator;
-use super::subcell_affine::{FUSED_MAX_LINE, rusanov_subcell_affine};
-use crate::dg::kernel::{KernelJob, LineLength, dispatch};
+use super::subcell_rusanov::{FUSED_MAX_LINE, rusanov_subcell_affine, rusanov_subcell_curved};
+use crate::dg::kernel::{KernelJob, LineLength, dispatch, for_each_line};
 use crate::dg::{DgError, DgOperators, DgSpace, ElementContext, Parallelism, VolumeIntegral};
 use crate::equations::ConservationLaw;
 use crate::riemann::NumericalFlux;
@@ -166,7 +166,12 @@ where
         if alpha < 1.0 {
             self.high.element(law, op, n, ctx.part(&[], 1.0 - alpha), u, metric, out);
         }
-        if alpha > 0.0 {
+        // A Rusanov subcell flux on a curved element: nodal fluxes and wave speeds, once per node.
+        if alpha > 0.0
+            && !(F::RUSANOV_FORM
+                && n.get() <= FUSED_MAX_LINE
+                && rusanov_subcell_curved(law, op, n, ctx.weight() * alpha, u, metric, out))
+        {
             subcell_finite_volume(law, &self.fv_flux, op, n, ctx.weight() * alpha, u, metric, out);
         }
     }
@@ -231,36 +236,44 @@ pub(crate) fn subcell_finite_volume<const D: usize, const NV: usize, L, F, N>(
     F: NumericalFlux<D, NV, L>,
     N: LineLength,
 {
+    let w = &op.weights[..n.get()];
+    for_each_subcell_interface(op, n, metric, |l, r, k, normal, len| {
+        let unit: [f64; D] = std::array::from_fn(|x| normal[x] / len);
+        let f = flux.flux(law, &u[l], &u[r], &unit);
+        let (a, b) = (weight * len / w[k - 1], weight * len / w[k]);
+        for c in 0..NV {
+            out[l][c] += a * f[c];
+            out[r][c] -= b * f[c];
+        }
+    });
+}
+
+/// Calls `f(left, right, k, n_k, |n_k|)` for every interior subcell
+/// interface $k = 1..N$ of every line of one element: the nodes on either
+/// side (element-local indices) and the subcell normal $\mathbf n_k$ (the
+/// cumulative sum of the module documentation) with its length.
+#[inline(always)]
+pub(super) fn for_each_subcell_interface<const D: usize, N: LineLength>(
+    op: &DgOperators,
+    n: N,
+    metric: &[[[f64; D]; D]],
+    mut f: impl FnMut(usize, usize, usize, &[f64; D], f64),
+) {
     let n = n.get();
-    let nn = n.pow(D as u32);
     let (w, dm) = (&op.weights[..n], op.d.as_slice());
-    let mut s = 1;
-    for d in 0..D {
-        for o in 0..nn / (s * n) {
-            for inner in 0..s {
-                let start = o * s * n + inner;
-                let mut normal = metric[start][d];
-                for k in 1..n {
-                    let i = k - 1;
-                    for m in 0..n {
-                        let c = w[i] * dm[i * n + m];
-                        let ja = &metric[start + m * s][d];
-                        for x in 0..D {
-                            normal[x] += c * ja[x];
-                        }
-                    }
-                    let len = normal.iter().map(|v| v * v).sum::<f64>().sqrt();
-                    let unit: [f64; D] = std::array::from_fn(|x| normal[x] / len);
-                    let f = flux.flux(law, &u[start + i * s], &u[start + k * s], &unit);
-                    let (a, b) = (weight * len / w[i], weight * len / w[k]);
-                    let (left, right) = (start + i * s, start + k * s);
-                    for c in 0..NV {
-                        out[left][c] += a * f[c];
-                        out[right][c] -= b * f[c];
-                    }
+    for_each_line::<D>(n, |d, start, s| {
+        let mut normal = metric[start][d];
+        for k in 1..n {
+            let i = k - 1;
+            for m in 0..n {
+                let c = w[i] * dm[i * n + m];
+                let ja = &metric[start + m * s][d];
+                for x in 0..D {
+                    normal[x] += c * ja[x];
                 }
             }
+            let len = normal.iter().map(|v| v * v).sum::<f64>().sqrt();
+            f(start + i * s, start + k * s, k, &normal, len);
         }
-        s *= n;
-    }
+    });
 }

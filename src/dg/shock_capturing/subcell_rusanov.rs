@@ -1,6 +1,6 @@
 //! The subcell finite volume of [`super::SubcellBlending`] with a Rusanov
-//! flux on an affine element, split into nodal parts and fused with the
-//! weak form.
+//! flux, from nodal parts: fused with the weak form on affine elements,
+//! with nodal fluxes and wave speeds on curved ones.
 //!
 //! On an element whose scaled contravariant vectors $J\mathbf a^d$ are the
 //! same at every node (an affine map: every Cartesian element, every
@@ -12,7 +12,9 @@
 //! \tilde{\mathbf F}^d_m = \mathbf F(\mathbf u_m)\,J\mathbf a^d,\quad
 //! \lambda^d_m = \lambda_{\max}(\mathbf u_m, J\mathbf a^d),$$
 //! is made of values of single nodes: the contravariant flux the weak form
-//! already evaluates, and one wave speed per node and direction. Its
+//! already evaluates, and one wave speed per node and direction (from the
+//! law's [`ConservationLaw::wave_speed_parts`], one division and one root
+//! per Euler node, where the law splits it). Its
 //! central part is linear in the nodal fluxes, $V^{\text{FV,c}}_i = \sum_m
 //! B_{im}\tilde{\mathbf F}^d_m$ with the bidiagonal-difference matrix
 //! $$B_{i,i+1} = \frac{1}{2w_i}\ (i < N),\quad B_{i,i-1} = -\frac{1}{2w_i}\ (i > 0),\quad
@@ -29,13 +31,23 @@
 //! metric terms of the nodes differ by round-off (a Cartesian mesh's
 //! metric is computed by differentiating the map), which node's value
 //! stands for the constant. Tested against the generic path on affine
-//! elements in 1-D, 2-D and 3-D at degrees 1–5. Curved elements, other
-//! fluxes and degrees above 5 take the generic path.
+//! elements in 1-D, 2-D and 3-D at degrees 1–5.
+//!
+//! On a curved element the subcell normals vary, so the central part is
+//! not a matrix on the contravariant fluxes; [`rusanov_subcell_curved`]
+//! still evaluates each node's Cartesian flux $\mathbf F(\mathbf u_m)$ and
+//! wave-speed parts $(\mathbf v_m, c_m)$ once, and per interface only the
+//! products with $\mathbf n_k$:
+//! $\hat{\mathbf F}_{k-1/2} = \tfrac12(\mathbf F_{k-1} + \mathbf F_k)\mathbf n_k -
+//! \tfrac12\max_{m = k-1, k}(|\mathbf v_m\cdot\mathbf n_k| + c_m|\mathbf n_k|)\,(\mathbf u_k - \mathbf u_{k-1})$.
+//! Laws without wave-speed parts, other fluxes and degrees above 5 take
+//! the per-interface path of [`super::SubcellBlending`].
 //!
 //! The split of the Rusanov flux (Rusanov 1961, see [`crate::riemann::Rusanov`])
 //! into a central and a dissipative part is the textbook one; the fusion
 //! with the weak form is this library's.
 
+use super::subcell_blending::for_each_subcell_interface;
 use crate::dg::DgOperators;
 use crate::dg::kernel::{LineLength, for_each_line};
 use crate::dg::volume::scatter_nodal_fluxes;
@@ -120,6 +132,80 @@ pub(crate) fn rusanov_subcell_affine<const D: usize, const NV: usize, L, N>(
     });
 }
 
+/// Adds `weight` times the Rusanov subcell finite volume of one curved
+/// element with at most [`FUSED_MAX_LINE`] nodes per direction to `out`,
+/// from nodal parts: the Cartesian flux and the wave-speed parts of each
+/// node once, then per subcell interface (normal $\mathbf n_k$ as in the
+/// per-interface path) $\tfrac12(\mathbf F_{k-1} + \mathbf F_k)\mathbf n_k -
+/// \tfrac12\max(|\mathbf v_{k-1}\cdot\mathbf n_k| + c_{k-1}|\mathbf n_k|, \ldots)
+/// (\mathbf u_k - \mathbf u_{k-1})$. Returns false, having added nothing,
+/// when the law does not split its wave speed
+/// ([`ConservationLaw::wave_speed_parts`]).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn rusanov_subcell_curved<const D: usize, const NV: usize, L, N>(
+    law: &L,
+    op: &DgOperators,
+    n: N,
+    weight: f64,
+    u: &[[f64; NV]],
+    metric: &[[[f64; D]; D]],
+    out: &mut [[f64; NV]],
+) -> bool
+where
+    L: ConservationLaw<D, NV>,
+    N: LineLength,
+{
+    let len_n = n;
+    let n = n.get();
+    debug_assert!(n <= FUSED_MAX_LINE);
+    let nn = n.pow(D as u32);
+    if law.wave_speed_parts(&u[0]).is_none() {
+        return false;
+    }
+    let (u, metric, out) = (&u[..nn], &metric[..nn], &mut out[..nn]);
+    let w = &op.weights[..n];
+    let identity: [[f64; D]; D] = std::array::from_fn(|d| std::array::from_fn(|x| if x == d { 1.0 } else { 0.0 }));
+    with_nodal_parts::<D, NV, _>(nn, |flux, parts| {
+        for m in 0..nn {
+            flux[m] = law.flux_contravariant(&u[m], &identity);
+            // Every node of a state the law splits splits (the law's own rule); a non-finite state gives NaN parts.
+            parts[m] = law.wave_speed_parts(&u[m]).unwrap_or(([f64::NAN; D], f64::NAN));
+        }
+        for_each_subcell_interface(op, len_n, metric, |l, r, k, normal, len| {
+            let speed = |(v, c): &([f64; D], f64)| (0..D).map(|x| v[x] * normal[x]).sum::<f64>().abs() + c * len;
+            let lambda = speed(&parts[l]).max(speed(&parts[r]));
+            let (a, b) = (weight / w[k - 1], weight / w[k]);
+            for c in 0..NV {
+                let central: f64 = (0..D).map(|x| (flux[l][x][c] + flux[r][x][c]) * normal[x]).sum();
+                let f = 0.5 * (central - lambda * (u[r][c] - u[l][c]));
+                out[l][c] += a * f;
+                out[r][c] -= b * f;
+            }
+        });
+    });
+    true
+}
+
+/// Runs `f` on zeroed stack buffers of `len` nodal Cartesian fluxes and
+/// wave-speed parts (at most [`FUSED_MAX_LINE`]³ nodes), from the smallest
+/// of three size classes.
+#[inline(always)]
+fn with_nodal_parts<const D: usize, const NV: usize, R>(
+    len: usize,
+    f: impl FnOnce(&mut [[[f64; NV]; D]], &mut [([f64; D], f64)]) -> R,
+) -> R {
+    const MAX: usize = FUSED_MAX_LINE * FUSED_MAX_LINE * FUSED_MAX_LINE;
+    let zero = ([0.0; D], 0.0);
+    if len <= 16 {
+        f(&mut [[[0.0; NV]; D]; 16][..len], &mut [zero; 16][..len])
+    } else if len <= 64 {
+        f(&mut [[[0.0; NV]; D]; 64][..len], &mut [zero; 64][..len])
+    } else {
+        f(&mut [[[0.0; NV]; D]; MAX][..len], &mut [zero; MAX][..len])
+    }
+}
+
 /// Runs `f` on a zeroed stack buffer of `len` wave-speed rows (at most
 /// [`FUSED_MAX_LINE`]³), from the smallest of three size classes, so that
 /// a 2-D element does not clear the 3-D buffer.
@@ -195,6 +281,52 @@ mod tests {
         }
     }
 
+    /// The curved kernel against the per-interface finite volume on one
+    /// element whose metric terms vary from node to node.
+    fn compare_curved<const D: usize, const NV: usize>(degree: usize, weight: f64, ja: [[f64; D]; D], seed: f64) {
+        let law = Euler::<D>::new(IdealGas::AIR);
+        let op = DgOperators::new(degree).unwrap();
+        let n = op.n();
+        let nn = n.pow(D as u32);
+        let u: Vec<[f64; NV]> = (0..nn).map(|i| state(&law, i, seed)).collect();
+        let metric: Vec<[[f64; D]; D]> = (0..nn)
+            .map(|i| {
+                std::array::from_fn(|d| {
+                    std::array::from_fn(|x| ja[d][x] * (1.0 + 0.2 * (0.7 * (i + d + x) as f64 + seed).sin()))
+                })
+            })
+            .collect();
+        assert!(!metric_is_constant(&metric));
+        let mut nodal = vec![[0.0; NV]; nn];
+        assert!(rusanov_subcell_curved(&law, &op, Dynamic(n), weight, &u, &metric, &mut nodal));
+        let mut generic = vec![[0.0; NV]; nn];
+        subcell_finite_volume(&law, &Rusanov, &op, Dynamic(n), weight, &u, &metric, &mut generic);
+        let scale = generic.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
+        for i in 0..nn {
+            for k in 0..NV {
+                let diff = (nodal[i][k] - generic[i][k]).abs();
+                assert!(
+                    diff <= 1e-12 * scale,
+                    "D={D} N={degree} node {i} var {k}: nodal {} generic {}",
+                    nodal[i][k],
+                    generic[i][k]
+                );
+            }
+        }
+    }
+
+    /// A law without wave-speed parts is left to the per-interface path.
+    #[test]
+    fn the_curved_kernel_declines_a_law_without_parts() {
+        use crate::equations::Burgers;
+        let op = DgOperators::new(2).unwrap();
+        let u = vec![[1.0]; 9];
+        let metric = vec![[[1.0, 0.0], [0.0, 1.0]]; 9];
+        let mut out = vec![[0.0]; 9];
+        assert!(!rusanov_subcell_curved(&Burgers::<2>::new(), &op, Dynamic(3), 1.0, &u, &metric, &mut out));
+        assert!(out.iter().all(|o| o[0] == 0.0));
+    }
+
     #[test]
     fn a_perturbed_metric_is_not_constant() {
         let mut metric = vec![[[2.0, 0.5], [-0.1, 1.5]]; 9];
@@ -211,7 +343,9 @@ mod tests {
 
         /// Fused and generic paths agree to round-off on affine elements
         /// (sheared, rotated, stretched) in 1-D, 2-D and 3-D at degrees 1-5,
-        /// for every α in (0, 1], including α = 1 (no weak form).
+        /// for every α in (0, 1], including α = 1 (no weak form); so do the
+        /// curved kernel and the per-interface finite volume on elements
+        /// whose metric varies.
         #[test]
         fn fused_kernel_is_the_generic_blend(
             degree in 1usize..=5,
@@ -222,6 +356,9 @@ mod tests {
             compare::<1, 3>(degree, alpha, [[a]], seed);
             compare::<2, 4>(degree, alpha, [[a, b], [c, e]], seed);
             compare::<3, 5>(degree, alpha, [[a, b, 0.1], [c, e, -0.2], [0.3, b, a + e]], seed);
+            compare_curved::<1, 3>(degree, alpha, [[a]], seed);
+            compare_curved::<2, 4>(degree, alpha, [[a, b], [c, e]], seed);
+            compare_curved::<3, 5>(degree, alpha, [[a, b, 0.1], [c, e, -0.2], [0.3, b, a + e]], seed);
         }
     }
 }
