@@ -1,11 +1,14 @@
 //! Hydrocode cell updates per second (criterion throughput: cells × steps,
 //! "elements/s"): a single-material blast in 2-D (128²) and 3-D (32³), and
 //! three materials with interfaces (a disc and a square carried through a
-//! background) in 2-D, each from a warmed-up state.
+//! background) in 2-D with Youngs' and with ELVIRA's normals, each from a
+//! warmed-up state.
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use kinspray::gas::IdealGas;
-use kinspray::hydro::{BoxBoundaries, BoxBoundary, CellFill, Geometry, Hydro, HydroGrid, HydroParams, Phase};
+use kinspray::hydro::{
+    BoxBoundaries, BoxBoundary, CellFill, Geometry, Hydro, HydroGrid, HydroParams, InterfaceReconstruction, Phase,
+};
 use kinspray::materials::{IdealGasEos, Material};
 use std::time::Duration;
 
@@ -30,13 +33,13 @@ fn blast<const D: usize>(n: usize) -> Hydro<D> {
     h
 }
 
-fn three_materials(n: usize) -> Hydro<2> {
+fn three_materials(n: usize, interface: InterfaceReconstruction) -> Hydro<2> {
     let grid = HydroGrid::<2>::new([0.0; 2], [1.0; 2], [n; 2], Geometry::Planar).expect("grid");
     let mut h = Hydro::new(
         grid,
         vec![gas(), gas(), gas()],
         BoxBoundaries::all(BoxBoundary::Transmitting),
-        HydroParams::default(),
+        HydroParams { interface, ..Default::default() },
     )
     .expect("run");
     h.fill_sampled(4, |x| {
@@ -82,7 +85,8 @@ fn benches(c: &mut Criterion) {
     let mut g = c.benchmark_group("hydro_cell_updates");
     g.sample_size(10).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(3));
     bench_case(&mut g, "2-D single material 128^2", blast::<2>(128));
-    bench_case(&mut g, "2-D three materials 128^2", three_materials(128));
+    bench_case(&mut g, "2-D three materials 128^2", three_materials(128, InterfaceReconstruction::Youngs));
+    bench_case(&mut g, "2-D three materials 128^2 ELVIRA", three_materials(128, InterfaceReconstruction::Elvira));
     bench_case(&mut g, "3-D single material 32^3", blast::<3>(32));
     g.finish();
 }

@@ -49,6 +49,7 @@
 
 mod boundary;
 mod closure;
+mod elvira;
 mod fracture;
 pub mod grid;
 pub mod impact;
@@ -65,7 +66,7 @@ mod tracers;
 
 pub use boundary::{BoxBoundaries, BoxBoundary};
 pub use grid::{Geometry, HydroGrid};
-pub use params::{HydroParams, MixedCellClosure, MixedCellStrength};
+pub use params::{HydroParams, InterfaceReconstruction, MixedCellClosure, MixedCellStrength};
 pub use solver::Hydro;
 pub use state::{CellFill, MaterialCells, Phase};
 pub use stats::{HydroStats, StepLimit, Totals};

@@ -67,6 +67,32 @@ pub enum MixedCellStrength {
     StrengthNormalised,
 }
 
+/// How the remap places a material's interface in a mixed donor cell (PLIC
+/// normal; the plane constant always matches the cell's volume fraction).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum InterfaceReconstruction {
+    /// Youngs' normal from the $3^D$ stencil (Youngs 1982): one pass over
+    /// the stencil; first-order (its normal error at a line depends on the
+    /// angle, not on the cell size). The default (CTH's).
+    #[default]
+    Youngs,
+    /// ELVIRA (Pilliod & Puckett, JCP 199 (2004) 465): the candidate normal
+    /// from column heights (6 in 2-D, 27 in 3-D, plus Youngs') whose plane
+    /// best fits the $3^D$ block; reproduces lines exactly, second-order
+    /// reconstruction in planar geometry (in r–z the fractions are volumes
+    /// weighted by the radius, which the unit-cell planes do not see). 7
+    /// (2-D) or 28 (3-D) plane fits per normal (each mixed donor face and
+    /// material level) instead of one. `hydro/elvira.rs`.
+    Elvira,
+}
+
+impl InterfaceReconstruction {
+    /// Whether this is the default ([`InterfaceReconstruction::Youngs`]).
+    pub fn is_default(&self) -> bool {
+        *self == Self::default()
+    }
+}
+
 /// Parameters of [`super::Hydro`]; `Default` gives the documented defaults.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct HydroParams {
@@ -91,6 +117,11 @@ pub struct HydroParams {
     /// Mixed-cell strength (the cell deviator from the materials' deviators).
     #[serde(default)]
     pub strength: MixedCellStrength,
+    /// Interface normals in mixed donor cells of the remap. Not written when
+    /// it is the default, so the parameters of earlier runs serialise (and
+    /// fingerprint checkpoints) as before.
+    #[serde(default, skip_serializing_if = "InterfaceReconstruction::is_default")]
+    pub interface: InterfaceReconstruction,
     /// Materials whose volume fraction falls below this are moved to the
     /// face neighbour holding most of them (mass and energy conserved); 1e-8.
     pub min_fraction: f64,
@@ -113,6 +144,7 @@ impl Default for HydroParams {
             linear_viscosity: 0.06,
             closure: MixedCellClosure::VolumeWeighted,
             strength: MixedCellStrength::VolumeWeighted,
+            interface: InterfaceReconstruction::Youngs,
             min_fraction: 1e-8,
             second_order: true,
             kinetic_energy_fix: true,

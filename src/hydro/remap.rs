@@ -2,10 +2,11 @@
 //! material fluxes in mixed cells) and of the node momentum on the dual grid,
 //! with the kinetic-energy fix (see the module docs of [`super`]).
 
+use super::elvira::elvira_normal;
 use super::lagrange::{apply_node_conditions, face_index};
 use super::plic::{Plane, youngs_normal};
 use super::solver::face_count;
-use super::{Hydro, HydroError, pad};
+use super::{Hydro, HydroError, InterfaceReconstruction, pad};
 
 /// A material counts as present in a neighbour for the limited reconstruction above this fraction.
 const PRESENT: f64 = 1e-3;
@@ -115,7 +116,12 @@ impl<const D: usize> Hydro<D> {
             let cut = if cum >= 1.0 - 1e-12 {
                 s
             } else {
-                match youngs_normal::<D>(|o| self.cumulative_fraction(self.clamped_cell(i, o), k)) {
+                let f = |o| self.cumulative_fraction(self.clamped_cell(i, o), k);
+                let normal = match self.params.interface {
+                    InterfaceReconstruction::Youngs => youngs_normal::<D>(f),
+                    InterfaceReconstruction::Elvira => elvira_normal::<D>(f),
+                };
+                match normal {
                     Some(n) => Plane::from_fraction(n, cum).volume_in(lo, hi),
                     None => s * cum,
                 }

@@ -1,7 +1,7 @@
 //! VTK output that vtkio reads back, and checkpoints that resume bit for bit.
 
 use super::common::{ball, water_air};
-use kinspray::hydro::MixedCellClosure;
+use kinspray::hydro::{InterfaceReconstruction, MixedCellClosure};
 
 #[test]
 fn a_resumed_run_is_bit_identical() {
@@ -54,7 +54,7 @@ fn vtk_output_holds_every_field_and_reads_back() {
     let dir = std::env::temp_dir().join(format!("kinspray-hydro-vtk-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("disc.vtu");
-    let h = ball::<2>(16, 4).unwrap();
+    let h = ball::<2>(16, InterfaceReconstruction::Youngs).unwrap();
     h.write_vtu(&path).unwrap();
     let (names, cells) = vtu_field_names(&path);
     assert_eq!(cells, 256);
@@ -76,7 +76,7 @@ fn vtk_output_holds_every_field_and_reads_back() {
 fn tracers_follow_the_flow_and_record_pressure_histories() {
     use kinspray::hydro::{BoxBoundaries, BoxBoundary, CellFill, Geometry, Hydro, HydroGrid, HydroParams};
     // Uniform flow: a tracer moves exactly u t and records the uniform pressure.
-    let mut h = ball::<2>(16, 2).unwrap();
+    let mut h = ball::<2>(16, InterfaceReconstruction::Youngs).unwrap();
     let t0 = h.time();
     let steps0 = h.stats().steps;
     let k = h.add_tracer([0.5, 0.2]).unwrap();
@@ -106,4 +106,19 @@ fn tracers_follow_the_flow_and_record_pressure_histories() {
     let last = sod.tracers()[0].history.last().copied().unwrap();
     assert!((last.position[0] - (0.5 + 0.92745 * 0.2)).abs() < 2.0 / 400.0, "{:?}", last.position);
     assert!((last.pressure / 0.30313 - 1.0).abs() < 0.02, "{}", last.pressure);
+}
+
+#[test]
+fn the_default_normals_leave_the_serialised_parameters_as_before() {
+    use kinspray::hydro::HydroParams;
+    // Checkpoint fingerprints hash the serialised parameters: the default
+    // (Youngs) must not add a field, ELVIRA must, and both must read back.
+    let youngs = serde_json::to_string(&HydroParams::default()).unwrap();
+    assert!(!youngs.contains("interface"), "{youngs}");
+    let back: HydroParams = serde_json::from_str(&youngs).unwrap();
+    assert_eq!(back, HydroParams::default());
+    let elvira = HydroParams { interface: InterfaceReconstruction::Elvira, ..Default::default() };
+    let text = serde_json::to_string(&elvira).unwrap();
+    assert!(text.contains("\"interface\":\"Elvira\""), "{text}");
+    assert_eq!(serde_json::from_str::<HydroParams>(&text).unwrap(), elvira);
 }

@@ -6,7 +6,8 @@
 use kinspray::Error;
 use kinspray::gas::IdealGas;
 use kinspray::hydro::{
-    BoxBoundaries, BoxBoundary, CellFill, Geometry, Hydro, HydroGrid, HydroParams, MixedCellClosure, Phase,
+    BoxBoundaries, BoxBoundary, CellFill, Geometry, Hydro, HydroGrid, HydroParams, InterfaceReconstruction,
+    MixedCellClosure, Phase,
 };
 use kinspray::materials::cards::MetalCard;
 use kinspray::materials::{IdealGasEos, Material, StiffenedGas};
@@ -202,20 +203,30 @@ pub fn water_air_measures(h: &Hydro<1>, t: f64) -> (f64, f64, f64) {
     ((x_iface - 0.7 - exact.u_star * t) / hx, dev, l1)
 }
 
+/// Bisection depth of [`ball_fraction`] for the ball problems: 10 levels in
+/// 2-D, 8 in 3-D (leaves of 1/1024 and 1/256 of the cell side; worst case
+/// about 1e-3 and 4e-3 of a cut cell, typically about 1e-5 as the
+/// misclassified leaves have random signs). With Youngs' normals these runs
+/// and the same runs with 16^D (12^3) sampled points per cell gave L1 errors
+/// within 2.5 % of each other (2026-12-22).
+pub const fn ball_depth(dim: usize) -> u32 {
+    if dim <= 2 { 10 } else { 8 }
+}
+
 /// A ball of radius 0.15 (gas at 10 kg/m³) in gas at 1 kg/m³, both at 1 Pa
 /// (a disc in 2-D, a sphere in 3-D), carried with velocity (1, …, 1) from
-/// (0.3, …) to (0.7, …) in the unit box, filled with `samples^D` points per cell.
-pub fn ball<const D: usize>(n: usize, samples: usize) -> Result<Hydro<D>, Error> {
+/// (0.3, …) to (0.7, …) in the unit box with the interface normals
+/// `interface`; cell fractions from [`ball_fraction`].
+pub fn ball<const D: usize>(n: usize, interface: InterfaceReconstruction) -> Result<Hydro<D>, Error> {
     let grid = HydroGrid::<D>::new([0.0; D], [1.0; D], [n; D], Geometry::Planar)?;
-    let mut h = Hydro::new(
-        grid,
-        vec![ideal_gas(1.4), ideal_gas(1.4)],
-        BoxBoundaries::all(BoxBoundary::Transmitting),
-        HydroParams::default(),
-    )?;
-    h.fill_sampled(samples, |x| {
-        let r = x.iter().map(|v| (v - 0.3) * (v - 0.3)).sum::<f64>().sqrt();
-        if r < 0.15 { (0, 10.0, 1.0 / (0.4 * 10.0)) } else { (1, 1.0, 1.0 / 0.4) }
+    let params = HydroParams { interface, ..Default::default() };
+    let mut h =
+        Hydro::new(grid, vec![ideal_gas(1.4), ideal_gas(1.4)], BoxBoundaries::all(BoxBoundary::Transmitting), params)?;
+    let hx = 1.0 / n as f64;
+    h.fill(|x, cell| {
+        let f = ball_fraction(x.map(|v| v - 0.5 * hx), hx, [0.3; D], 0.15, ball_depth(D));
+        cell[0] = CellFill { fraction: f, density: 10.0, energy: 1.0 / (0.4 * 10.0) };
+        cell[1] = CellFill { fraction: 1.0 - f, density: 1.0, energy: 1.0 / 0.4 };
     })?;
     h.set_velocity(|_| [1.0; D])?;
     h.run_to(0.4)?;
@@ -223,40 +234,69 @@ pub fn ball<const D: usize>(n: usize, samples: usize) -> Result<Hydro<D>, Error>
 }
 
 /// Symmetric-difference L1 error of the ball's volume fraction against the
-/// exact ball at (0.7, …) (`samples^D` points per cell), and the ball's
-/// volume found more than two cells outside the exact ball.
-pub fn ball_measures<const D: usize>(h: &Hydro<D>, samples: usize) -> (f64, f64) {
+/// exact ball at (0.7, …) ([`ball_fraction`]), and the ball's volume found
+/// more than two cells outside the exact ball.
+pub fn ball_measures<const D: usize>(h: &Hydro<D>) -> (f64, f64) {
     let g = h.grid();
     let hx = g.spacing()[0];
     let cell_volume = hx.powi(D as i32);
-    let total = samples.pow(D as u32);
     let (mut l1, mut stray) = (0.0, 0.0);
     for c in 0..g.num_cells() {
-        let i = g.cell_multi(c);
-        let x0 = g.cell_centre(i.map(|v| v as isize));
-        let mut inside = 0;
-        for s in 0..total {
-            let mut r = s;
-            let d2: f64 = (0..D)
-                .map(|d| {
-                    let k = r % samples;
-                    r /= samples;
-                    let x = x0[d] + hx * ((k as f64 + 0.5) / samples as f64 - 0.5);
-                    (x - 0.7) * (x - 0.7)
-                })
-                .sum();
-            if d2.sqrt() < 0.15 {
-                inside += 1;
-            }
-        }
+        let x0 = g.cell_centre(g.cell_multi(c).map(|v| v as isize));
+        let exact = ball_fraction(x0.map(|v| v - 0.5 * hx), hx, [0.7; D], 0.15, ball_depth(D));
         let f = h.volume_fraction(0, c);
-        l1 += (f - inside as f64 / total as f64).abs() * cell_volume;
+        l1 += (f - exact).abs() * cell_volume;
         let r = x0.iter().map(|v| (v - 0.7) * (v - 0.7)).sum::<f64>().sqrt();
         if r > 0.15 + 2.0 * hx {
             stray += f * cell_volume;
         }
     }
     (l1, stray)
+}
+
+/// The volume fraction of the ball $|\mathbf x - \mathbf c| < r$ in the cube
+/// with lower corner `lo` and side `h`, by bisection: a box wholly inside or
+/// outside the ball counts exactly, a cut box is split into $2^D$ halves down
+/// to `depth` levels, where its centre decides. The interface crosses about
+/// $c\,2^{(D-1)\,\mathrm{depth}}$ leaves of $2^{-D\,\mathrm{depth}}$ of the
+/// cell each, so the error is at most about $c\,2^{-\mathrm{depth}}$ of the
+/// cell volume and, the misclassifications having random signs, typically
+/// far less.
+pub fn ball_fraction<const D: usize>(lo: [f64; D], h: f64, centre: [f64; D], radius: f64, depth: u32) -> f64 {
+    let r2 = radius * radius;
+    let (mut near, mut far) = (0.0, 0.0);
+    for d in 0..D {
+        let a = lo[d] - centre[d];
+        let b = a + h;
+        let n = if a > 0.0 {
+            a
+        } else if b < 0.0 {
+            b
+        } else {
+            0.0
+        };
+        near += n * n;
+        far += a.abs().max(b.abs()).powi(2);
+    }
+    if far <= r2 {
+        return 1.0;
+    }
+    if near >= r2 {
+        return 0.0;
+    }
+    if depth == 0 {
+        let d2: f64 = (0..D).map(|d| (lo[d] + 0.5 * h - centre[d]).powi(2)).sum();
+        return if d2 < r2 { 1.0 } else { 0.0 };
+    }
+    let half = 0.5 * h;
+    let children = 1usize << D;
+    let sum: f64 = (0..children)
+        .map(|b| {
+            let l = std::array::from_fn(|d| lo[d] + if (b >> d) & 1 == 1 { half } else { 0.0 });
+            ball_fraction(l, half, centre, radius, depth - 1)
+        })
+        .sum();
+    sum / children as f64
 }
 
 /// A 2 mm flyer of `flyer` at `v` (m/s) onto a 4 mm target of `target` at

@@ -6,7 +6,7 @@ use crate::drivers::hydro::{
     noh, noh_measures, sedov, shock_radius, sod, sod_l1, sod_oblique, sod_oblique_l1, water_air, water_air_measures,
 };
 use crate::study::{Study, StudyOutput, Tier};
-use kinspray::hydro::{Geometry, HydroParams, MixedCellClosure};
+use kinspray::hydro::{Geometry, HydroParams, InterfaceReconstruction, MixedCellClosure};
 use kinspray::materials::cards::{ofhc_copper, steel_4340};
 use kinspray::materials::hugoniot::flyer_plate;
 use kinspray::verify::ConvergenceResult;
@@ -33,7 +33,8 @@ impl Study for Hydro {
 }
 
 const HYDRO_INTRO: &str = "The hydrocode (`kinspray::hydro`, `docs/theory/hydro.md`) on problems with known answers, \
-default parameters throughout (CFL 0.5, quadratic viscosity 1.2, linear 0.06, second-order remap with the kinetic-energy fix). \
+default parameters throughout (CFL 0.5, quadratic viscosity 1.2, linear 0.06, second-order remap with the kinetic-energy fix, Youngs' normals), \
+except the advection rows marked `elvira` (ELVIRA's normals). \
 Errors are L1 norms per unit length, area or volume of the problem's region; \
 conservation errors are relative, with what left through open boundaries counted.";
 
@@ -176,58 +177,86 @@ fn hydro_study(quick: bool) -> Result<StudyOutput, kinspray::Error> {
         results.push(r);
     }
 
-    // Interface advection.
+    // Interface advection, with Youngs' (the default) and ELVIRA's normals.
     let _ = writeln!(
         t.md,
-        "\n## advection (radius 0.15, (0.3, …) → (0.7, …) at velocity (1, …, 1))\n\n| case | cells per side | L1 symmetric difference | volume > 2 cells outside | ball mass error |\n|---|---:|---:|---:|---:|"
+        "\n## advection (radius 0.15, (0.3, …) → (0.7, …) at velocity (1, …, 1); exact cell fractions)\n\n| case | normals | cells per side | L1 symmetric difference | volume > 2 cells outside | ball mass error | wall (s) |\n|---|---|---:|---:|---:|---:|---:|"
     );
-    let ns = pick(&[64, 128, 256], &[32, 64, 128, 256]);
-    let mut e = Vec::new();
-    for &n in &ns {
-        let h = ball::<2>(n, 16)?;
-        let (l1, stray) = ball_measures(&h, 16);
-        e.push(l1);
-        let dm = mass_error(&h, 0);
-        t.row(
-            json!({"case": "advection-disc", "cells": n, "l1_fraction": l1, "stray_volume": stray, "mass_error": dm}),
-            &["disc".into(), n.to_string(), format!("{l1:.3e}"), format!("{stray:.1e}"), format!("{dm:.1e}")],
-        );
-    }
-    let k = ns.len().saturating_sub(2);
-    let r = series(
-        "advection-disc",
-        2,
-        &ns,
-        e,
-        0.8,
-        "Youngs normals with split sweeps: pre-asymptotic to 128^2, fit on the finest pair",
-    )
-    .with_fit_from(k);
-    t.rows.push(json!({"case": "advection-disc", "cells": ns, "observed_order": r.observed_order}));
-    results.push(r);
-    let ns = pick(&[16], &[16, 32, 48]);
-    let mut e = Vec::new();
-    for &n in &ns {
-        let h = ball::<3>(n, 12)?;
-        let (l1, stray) = ball_measures(&h, 12);
-        e.push(l1);
-        let dm = mass_error(&h, 0);
-        t.row(
-            json!({"case": "advection-sphere", "cells": n, "l1_fraction": l1, "stray_volume": stray, "mass_error": dm}),
-            &["sphere".into(), n.to_string(), format!("{l1:.3e}"), format!("{stray:.1e}"), format!("{dm:.1e}")],
-        );
-    }
-    if ns.len() >= 3 {
-        let r = series(
-            "advection-sphere",
-            3,
-            &ns,
-            e,
-            0.8,
-            "Youngs normals, split sweeps; pre-asymptotic like the disc below 128 cells per side (the disc reaches 0.96 from 128 to 256); 96^3 is beyond this study's budget",
-        );
-        t.rows.push(json!({"case": "advection-sphere", "cells": ns, "observed_order": r.observed_order}));
-        results.push(r);
+    for (interface, tag) in [(InterfaceReconstruction::Youngs, "youngs"), (InterfaceReconstruction::Elvira, "elvira")] {
+        let youngs = tag == "youngs";
+        for dim in [2usize, 3] {
+            let ns = match (dim, youngs) {
+                (2, true) => pick(&[64, 128, 256], &[32, 64, 128, 256, 512]),
+                (2, false) => pick(&[64, 128, 256], &[32, 64, 128, 256, 512]),
+                _ => pick(&[16], &[16, 32, 48]),
+            };
+            let shape = if dim == 2 { "disc" } else { "sphere" };
+            let case = format!("advection-{shape}");
+            let mut e = Vec::new();
+            for &n in &ns {
+                let start = std::time::Instant::now();
+                let (l1, stray, dm) = if dim == 2 {
+                    let h = ball::<2>(n, interface)?;
+                    let (l1, stray) = ball_measures(&h);
+                    (l1, stray, mass_error(&h, 0))
+                } else {
+                    let h = ball::<3>(n, interface)?;
+                    let (l1, stray) = ball_measures(&h);
+                    (l1, stray, mass_error(&h, 0))
+                };
+                let wall = start.elapsed().as_secs_f64();
+                e.push(l1);
+                t.row(
+                    json!({"case": case, "interface": tag, "cells": n, "l1_fraction": l1, "stray_volume": stray, "mass_error": dm, "wall_time": wall}),
+                    &[shape.into(), tag.into(), n.to_string(), format!("{l1:.3e}"), format!("{stray:.1e}"), format!("{dm:.1e}"), format!("{wall:.1}")],
+                );
+            }
+            if ns.len() < 3 {
+                continue;
+            }
+            // The discs: Youngs' is pre-asymptotic below 128^2 (its error grows from 32^2 to 64^2), ELVIRA's
+            // is worse than Youngs' on 32^2 (radius 4.8 cells); the fits start at 128^2 and 64^2.
+            let start = match (youngs, dim) {
+                (true, 2) => 128,
+                (false, 2) => 64,
+                _ => 0,
+            };
+            let fit = ns.iter().position(|&n| n == start).unwrap_or(0);
+            let (expected, note) = match (youngs, dim) {
+                (true, 2) => (
+                    1.0,
+                    "Youngs normals (first order), split sweeps: pre-asymptotic below 128^2, fitted on 128^2-512^2",
+                ),
+                (true, _) => (
+                    1.0,
+                    "Youngs normals (first order): pre-asymptotic at these sizes (radius 2.4-7.2 cells; the disc needs about 19), 96^3 and up beyond this study's budget; see the ELVIRA row",
+                ),
+                (false, 2) => (
+                    2.0,
+                    "ELVIRA normals (reproduce lines: second-order reconstruction), split sweeps; fitted on 64^2-512^2 (on 32^2 the radius is 4.8 cells)",
+                ),
+                (false, _) => (2.0, "ELVIRA normals (reproduce planes: second-order reconstruction), split sweeps"),
+            };
+            let name = if youngs { case.clone() } else { format!("{case} (elvira)") };
+            let r = ConvergenceResult::new(
+                "hydro",
+                &name,
+                dim,
+                0,
+                "cartesian",
+                "L1",
+                ns.iter().map(|n| 1.0 / *n as f64).collect(),
+                ns.clone(),
+                e,
+                expected,
+                0.8,
+            )
+            .with_expectation(expected, if youngs { 0.8 } else { 1.0 }, note)
+            .with_tag("interface", tag)
+            .with_fit_from(fit);
+            t.rows.push(json!({"case": case, "interface": tag, "cells": ns, "observed_order": r.observed_order}));
+            results.push(r);
+        }
     }
 
     // Flyer plates.
