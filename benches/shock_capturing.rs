@@ -15,6 +15,11 @@
 //! (one negative-pressure node per element), each including a 2 MB copy of
 //! the state to undo the limiting.
 //!
+//! Per time step (`…-step-of-5`): `begin_step` and the 5 right-hand sides
+//! of a Carpenter–Kennedy step, per right-hand side, for the weak form and
+//! for the blending with its factors once per step
+//! ([`PrePassFrequency::EveryStep`]).
+//!
 //! Targets (issue #14): blending ≤ 1.1 × the plain weak form when no element
 //! is flagged and ≤ 1.5 × when every element is. Results: `docs/performance.md`.
 //!
@@ -26,8 +31,8 @@ use kinspray::dg::shock_capturing::{
     HennemannGassner, PerssonPeraire, SubcellBlending, ViscositySensor, ZhangShuLimiter,
 };
 use kinspray::dg::{
-    BoundaryConditions, Dg, DgParams, DgSpace, FluxDifferencing, Parallelism, StageLimiter, ViscousScheme,
-    VolumeIntegral, WeakForm,
+    BoundaryConditions, Dg, DgParams, DgSpace, FluxDifferencing, Parallelism, PrePassFrequency, StageLimiter,
+    ViscousScheme, VolumeIntegral, WeakForm,
 };
 use kinspray::equations::{Euler, Primitive};
 use kinspray::gas::IdealGas;
@@ -57,6 +62,33 @@ fn bench_rhs<V: VolumeIntegral<2, 4, Euler<2>>>(
     let mut du = vec![[0.0; 4]; u.len()];
     g.throughput(Throughput::Elements(dg.n_nodes() as u64));
     g.bench_function(id, |b| b.iter(|| dg.rhs(black_box(&u), 0.0, &mut du).expect("rhs")));
+}
+
+/// One time step's right-hand sides: `begin_step` and then `stages`
+/// right-hand sides (the Carpenter–Kennedy scheme has 5), with the
+/// throughput counted per right-hand side, so a row compares with
+/// [`bench_rhs`]'s per-evaluation cost.
+fn bench_step_rhs<V: VolumeIntegral<2, 4, Euler<2>>>(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    id: BenchmarkId,
+    mesh: &UnstructuredMesh<2>,
+    volume: V,
+    params: DgParams,
+    stages: usize,
+) {
+    let law = Euler::<2>::new(IdealGas::AIR);
+    let mut dg = Dg::new(mesh, law, Hllc::default(), volume, BoundaryConditions::new(), params).expect("dg");
+    let u = dg.project(|x| smooth(&law, x));
+    let mut du = vec![[0.0; 4]; u.len()];
+    g.throughput(Throughput::Elements((dg.n_nodes() * stages) as u64));
+    g.bench_function(id, |b| {
+        b.iter(|| {
+            dg.begin_step(black_box(&u), 0.0).expect("begin step");
+            for _ in 0..stages {
+                dg.rhs(black_box(&u), 0.0, &mut du).expect("rhs");
+            }
+        })
+    });
 }
 
 /// The weak form with the artificial viscosity of `sensor` added.
@@ -96,6 +128,15 @@ fn benches(c: &mut Criterion) {
             &mesh,
             SubcellBlending::new(WeakForm, Hllc::default(), hg()),
             params,
+        );
+        bench_step_rhs(&mut g, id("weak-step-of-5"), &mesh, WeakForm, params, 5);
+        bench_step_rhs(
+            &mut g,
+            id("weak+blend-none-flagged-per-step-step-of-5"),
+            &mesh,
+            SubcellBlending::new(WeakForm, Hllc::default(), hg()).with_frequency(PrePassFrequency::EveryStep),
+            params,
+            5,
         );
         bench_rhs(
             &mut g,

@@ -38,6 +38,10 @@ pub struct HyperbolicOperator<const D: usize, const NV: usize, L, F, V> {
     /// The shape of the space it was built on: nodes, elements, degree,
     /// interior and boundary faces, boundary tags.
     shape: [usize; 6],
+    /// A step has begun and the pre-pass has not run in it yet.
+    step_begun: bool,
+    /// Some time integrator has announced a step ([`SpatialOperator::begin_step`]).
+    steps_announced: bool,
 }
 
 impl<const D: usize, const NV: usize, L, F, V> HyperbolicOperator<D, NV, L, F, V>
@@ -69,6 +73,8 @@ where
             volume_cache,
             scratch: Vec::new(),
             shape: space.shape(),
+            step_begun: false,
+            steps_announced: false,
         })
     }
 
@@ -142,7 +148,12 @@ where
         t: f64,
         du: &mut [[f64; NV]],
     ) -> Result<(), DgError> {
-        if self.volume.cache_len() > 0 {
+        let due = match self.volume.pre_pass_frequency() {
+            super::PrePassFrequency::EveryStage => true,
+            super::PrePassFrequency::EveryStep => self.step_begun || !self.steps_announced,
+        };
+        if self.volume.cache_len() > 0 && due {
+            self.step_begun = false;
             let mut cache = std::mem::take(&mut self.volume_cache);
             let r = self.volume.prepare(&self.law, space, u, t, &mut cache);
             self.volume_cache = cache;
@@ -383,6 +394,16 @@ where
                 r
             }
         }
+    }
+
+    /// Marks the start of a step: a volume integral with
+    /// [`super::PrePassFrequency::EveryStep`] runs its pre-pass at the next
+    /// [`apply`](SpatialOperator::apply) and keeps it until the next step.
+    fn begin_step(&mut self, space: &DgSpace<D>, _u: &[[f64; NV]], _t: f64) -> Result<(), DgError> {
+        self.check_space(space)?;
+        self.step_begun = true;
+        self.steps_announced = true;
+        Ok(())
     }
 
     /// $\Delta t = \text{cfl}\cdot 2 / \big((N+1)\max_i \sum_d \lambda(\mathbf u_i, J\mathbf a^d_i)/J_i\big)$.

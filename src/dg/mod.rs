@@ -64,7 +64,7 @@ pub use parabolic::{LDG_BOUNDARY_PENALTY, LDG_STEP_FACTOR, ParabolicOperator, Vi
 pub use sampler::{Location, Sampler};
 pub use semidiscretization::{Dg, Semidiscretization};
 pub use space::{AFFINE_METRIC_TOLERANCE, DgParams, DgSpace};
-pub use volume::{ElementContext, FluxDifferencing, VolumeIntegral, WeakForm};
+pub use volume::{ElementContext, FluxDifferencing, PrePassFrequency, VolumeIntegral, WeakForm};
 
 use serde::{Deserialize, Serialize};
 

@@ -35,6 +35,13 @@ pub trait SpatialOperator<const D: usize, const NV: usize>: Send {
         mode: Accumulate,
     ) -> Result<(), DgError>;
 
+    /// A time step starts from `u` at `t` (called once per step, before its
+    /// first [`apply`](Self::apply), by the semidiscretization's time
+    /// integrators). Default: nothing.
+    fn begin_step(&mut self, _space: &DgSpace<D>, _u: &[[f64; NV]], _t: f64) -> Result<(), DgError> {
+        Ok(())
+    }
+
     /// The largest stable explicit step of this operator alone at Courant
     /// number `cfl` (default: no limit, `f64::INFINITY`, after checking that
     /// `cfl` is positive and finite).

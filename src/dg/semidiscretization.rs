@@ -105,6 +105,18 @@ impl<const D: usize, const NV: usize, H: SpatialOperator<D, NV>> Semidiscretizat
         Ok(())
     }
 
+    /// Tells every operator that a time step starts from `u` at `t`
+    /// ([`SpatialOperator::begin_step`]); the time integrators call it
+    /// through [`OdeSystem::begin_step`]. Errors as the operators'.
+    pub fn begin_step(&mut self, u: &[[f64; NV]], t: f64) -> Result<(), DgError> {
+        self.space.check_len("u", u.len())?;
+        self.first.begin_step(&self.space, u, t)?;
+        for op in &mut self.added {
+            op.begin_step(&self.space, u, t)?;
+        }
+        Ok(())
+    }
+
     /// The largest stable explicit step at Courant number `cfl`: the smallest
     /// of the operators' limits (`f64::INFINITY` if none limits). This is the
     /// rule for terms of different kinds (a convective and a diffusive limit,
@@ -217,6 +229,11 @@ impl<const D: usize, const NV: usize, H: SpatialOperator<D, NV>> OdeSystem for S
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), DgError> {
         let (u, du) = (nodal(self, y, "y")?, nodal_mut(self, dy, "dy")?);
         Semidiscretization::rhs(self, u, t, du)
+    }
+
+    fn begin_step(&mut self, t: f64, y: &[f64]) -> Result<(), DgError> {
+        let u = nodal(self, y, "y")?;
+        Semidiscretization::begin_step(self, u, t)
     }
 
     fn limit(&mut self, t: f64, y: &mut [f64]) -> Result<(), DgError> {

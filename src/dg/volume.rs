@@ -67,6 +67,21 @@ impl<'a> ElementContext<'a> {
     }
 }
 
+/// How often a volume integral's pre-pass ([`VolumeIntegral::prepare`]) runs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum PrePassFrequency {
+    /// Before every right-hand side (every Runge–Kutta stage). The default.
+    #[default]
+    EveryStage,
+    /// At the first right-hand side of each time step, kept for the step's
+    /// other stages (FLEXI offers this for its shock indicator). It takes
+    /// effect only where the time integrator announces its steps
+    /// ([`crate::ode::OdeSystem::begin_step`]: the Runge–Kutta integrators
+    /// and the steady-state driver); an operator that has never been told
+    /// of a step runs the pre-pass every time, as [`Self::EveryStage`].
+    EveryStep,
+}
+
 /// How the volume term of an element is computed.
 pub trait VolumeIntegral<const D: usize, const NV: usize, L: ConservationLaw<D, NV>>: Clone + Send + Sync {
     /// Values kept per element by the pre-pass (default 0: no pre-pass).
@@ -89,6 +104,11 @@ pub trait VolumeIntegral<const D: usize, const NV: usize, L: ConservationLaw<D, 
         _cache: &mut [f64],
     ) -> Result<(), DgError> {
         Ok(())
+    }
+
+    /// How often the pre-pass runs (default [`PrePassFrequency::EveryStage`]).
+    fn pre_pass_frequency(&self) -> PrePassFrequency {
+        PrePassFrequency::EveryStage
     }
 
     /// The matrix $\hat D$ (row-major, $(N+1)^2$) if the volume term is

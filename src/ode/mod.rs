@@ -59,6 +59,16 @@ pub trait OdeSystem {
         f64::INFINITY
     }
 
+    /// Called by the Runge–Kutta integrators (and [`crate::dg::steady`])
+    /// once at the start of every step (every attempt of an adaptive one),
+    /// with the step's start time and state, before its first right-hand
+    /// side. A discretisation may refresh per-step data there, e.g. a
+    /// shock indicator evaluated once per step
+    /// ([`crate::dg::PrePassFrequency::EveryStep`]). Default: nothing.
+    fn begin_step(&mut self, _t: f64, _y: &[f64]) -> Result<(), Self::Error> {
+        Ok(())
+    }
+
     /// Limits a state in place (a positivity limiter): the Runge–Kutta
     /// integrators call it on every stage state after the first (the first is
     /// the previous step's result, already limited) and on every step

@@ -38,7 +38,7 @@
 use super::BlendingIndicator;
 use super::subcell_rusanov::{FUSED_MAX_LINE, rusanov_subcell_affine, rusanov_subcell_curved};
 use crate::dg::kernel::{KernelJob, LineLength, dispatch, for_each_line};
-use crate::dg::{DgError, DgOperators, DgSpace, ElementContext, Parallelism, VolumeIntegral};
+use crate::dg::{DgError, DgOperators, DgSpace, ElementContext, Parallelism, PrePassFrequency, VolumeIntegral};
 use crate::equations::ConservationLaw;
 use crate::riemann::NumericalFlux;
 use rayon::prelude::*;
@@ -54,6 +54,7 @@ pub struct SubcellBlending<V, F, B> {
     high: V,
     fv_flux: F,
     indicator: B,
+    frequency: PrePassFrequency,
 }
 
 impl<V, F, B> SubcellBlending<V, F, B> {
@@ -61,7 +62,22 @@ impl<V, F, B> SubcellBlending<V, F, B> {
     /// or flux differencing) with the subcell finite volume of `fv_flux`,
     /// by `indicator`'s factor.
     pub fn new(high: V, fv_flux: F, indicator: B) -> Self {
-        Self { high, fv_flux, indicator }
+        Self { high, fv_flux, indicator, frequency: PrePassFrequency::EveryStage }
+    }
+
+    /// The blending factors evaluated before every stage (the default,
+    /// [`PrePassFrequency::EveryStage`]) or once per time step
+    /// ([`PrePassFrequency::EveryStep`]: at the step's first right-hand
+    /// side, kept for its other stages; the indicator's cost divided by the
+    /// stages, at the price of factors that lag the stage states).
+    pub fn with_frequency(mut self, frequency: PrePassFrequency) -> Self {
+        self.frequency = frequency;
+        self
+    }
+
+    /// How often the blending factors are evaluated.
+    pub fn frequency(&self) -> PrePassFrequency {
+        self.frequency
     }
 
     /// The high-order volume integral.
@@ -106,6 +122,10 @@ where
     /// $\alpha$ as used, $\alpha$ before smoothing.
     fn cache_len(&self) -> usize {
         BLENDING_CACHE_LEN
+    }
+
+    fn pre_pass_frequency(&self) -> PrePassFrequency {
+        self.frequency
     }
 
     /// $\alpha$ of every element, then the neighbour smoothing. Errors: a

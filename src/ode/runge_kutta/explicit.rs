@@ -57,6 +57,7 @@ impl ExplicitRungeKutta {
         first_stage_known: bool,
         hook: &mut Option<StageHook<'_>>,
     ) -> Result<(), OdeError> {
+        sys.begin_step(t, y).map_err(|e| OdeError::rhs(t, e))?;
         let s = self.tableau.stages();
         for i in 0..s {
             if i == 0 && first_stage_known {
