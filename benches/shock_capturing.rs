@@ -56,35 +56,34 @@ fn bench_rhs<V: VolumeIntegral<2, 4, Euler<2>>>(
     volume: V,
     params: DgParams,
 ) {
-    let law = Euler::<2>::new(IdealGas::AIR);
-    let mut dg = Dg::new(mesh, law, Hllc::default(), volume, BoundaryConditions::new(), params).expect("dg");
-    let u = dg.project(|x| smooth(&law, x));
-    let mut du = vec![[0.0; 4]; u.len()];
-    g.throughput(Throughput::Elements(dg.n_nodes() as u64));
-    g.bench_function(id, |b| b.iter(|| dg.rhs(black_box(&u), 0.0, &mut du).expect("rhs")));
+    bench_step_rhs(g, id, mesh, volume, params, None);
 }
 
-/// One time step's right-hand sides: `begin_step` and then `stages`
-/// right-hand sides (the Carpenter–Kennedy scheme has 5), with the
-/// throughput counted per right-hand side, so a row compares with
-/// [`bench_rhs`]'s per-evaluation cost.
+/// With `stages` = `None`, one right-hand side per iteration; with
+/// `Some(s)`, one time step's: `begin_step` and then `s` right-hand sides
+/// (the Carpenter–Kennedy scheme has 5), the throughput counted per
+/// right-hand side, so the rows compare per evaluation.
 fn bench_step_rhs<V: VolumeIntegral<2, 4, Euler<2>>>(
     g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
     id: BenchmarkId,
     mesh: &UnstructuredMesh<2>,
     volume: V,
     params: DgParams,
-    stages: usize,
+    stages: Option<usize>,
 ) {
     let law = Euler::<2>::new(IdealGas::AIR);
     let mut dg = Dg::new(mesh, law, Hllc::default(), volume, BoundaryConditions::new(), params).expect("dg");
     let u = dg.project(|x| smooth(&law, x));
     let mut du = vec![[0.0; 4]; u.len()];
-    g.throughput(Throughput::Elements((dg.n_nodes() * stages) as u64));
+    g.throughput(Throughput::Elements((dg.n_nodes() * stages.unwrap_or(1)) as u64));
     g.bench_function(id, |b| {
         b.iter(|| {
-            dg.begin_step(black_box(&u), 0.0).expect("begin step");
-            for _ in 0..stages {
+            if let Some(s) = stages {
+                dg.begin_step(black_box(&u), 0.0).expect("begin step");
+                for _ in 0..s {
+                    dg.rhs(black_box(&u), 0.0, &mut du).expect("rhs");
+                }
+            } else {
                 dg.rhs(black_box(&u), 0.0, &mut du).expect("rhs");
             }
         })
@@ -129,14 +128,14 @@ fn benches(c: &mut Criterion) {
             SubcellBlending::new(WeakForm, Hllc::default(), hg()),
             params,
         );
-        bench_step_rhs(&mut g, id("weak-step-of-5"), &mesh, WeakForm, params, 5);
+        bench_step_rhs(&mut g, id("weak-step-of-5"), &mesh, WeakForm, params, Some(5));
         bench_step_rhs(
             &mut g,
             id("weak+blend-none-flagged-per-step-step-of-5"),
             &mesh,
             SubcellBlending::new(WeakForm, Hllc::default(), hg()).with_frequency(PrePassFrequency::EveryStep),
             params,
-            5,
+            Some(5),
         );
         bench_rhs(
             &mut g,
