@@ -79,7 +79,7 @@ fn bench_step_rhs<V: VolumeIntegral<2, 4, Euler<2>>>(
     g.bench_function(id, |b| {
         b.iter(|| {
             if let Some(s) = stages {
-                dg.begin_step(black_box(&u), 0.0).expect("begin step");
+                dg.begin_step(black_box(&u), 0.0, s).expect("begin step");
                 for _ in 0..s {
                     dg.rhs(black_box(&u), 0.0, &mut du).expect("rhs");
                 }
@@ -133,7 +133,7 @@ fn benches(c: &mut Criterion) {
             &mut g,
             id("weak+blend-none-flagged-per-step-step-of-5"),
             &mesh,
-            SubcellBlending::new(WeakForm, Hllc::default(), hg()).with_frequency(PrePassFrequency::EveryStep),
+            SubcellBlending::new(WeakForm, Hllc::default(), hg()).with_pre_pass_frequency(PrePassFrequency::EveryStep),
             params,
             Some(5),
         );

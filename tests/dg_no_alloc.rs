@@ -2,7 +2,9 @@
 //! A counting global allocator (this test binary only) counts every
 //! allocation made while the right-hand side runs.
 //!
-//! Serial evaluation must allocate nothing at all. With rayon, the scheduler
+//! Serial evaluation must allocate nothing at all on the calling thread
+//! (rayon's workers are not counted then: idle ones left from a parallel
+//! check may allocate on their own). With rayon, the scheduler
 //! itself may allocate now and then (queue blocks, grown work-stealing
 //! deques; seen as 2 allocations in 5 evaluations on a loaded machine), so
 //! the parallel check asks for fewer allocations than evaluations: a kernel
@@ -24,10 +26,16 @@ thread_local! {
     static MEASURED: Cell<bool> = const { Cell::new(false) };
 }
 
-/// Only the measuring thread and rayon's workers count: the test harness's
-/// own threads allocate at will (seen on a loaded machine).
+/// Whether rayon's workers count (the parallel checks only).
+static WORKERS: AtomicBool = AtomicBool::new(false);
+
+/// Only the measuring thread and, for a parallel check, rayon's workers
+/// count: the test harness's own threads allocate at will (seen on a loaded
+/// machine), and so may idle workers left from an earlier parallel check
+/// (seen as one allocation during a serial check on a loaded machine).
 fn counted() -> bool {
-    ENABLED.load(Ordering::Relaxed) && (MEASURED.with(Cell::get) || rayon::current_thread_index().is_some())
+    ENABLED.load(Ordering::Relaxed)
+        && (MEASURED.with(Cell::get) || (WORKERS.load(Ordering::Relaxed) && rayon::current_thread_index().is_some()))
 }
 
 #[allow(unsafe_code)]
@@ -60,8 +68,9 @@ fn lock() -> std::sync::MutexGuard<'static, ()> {
     ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner())
 }
 
-fn count(f: impl FnOnce()) -> usize {
+fn count(par: Parallelism, f: impl FnOnce()) -> usize {
     MEASURED.with(|m| m.set(true));
+    WORKERS.store(par != Parallelism::Serial, Ordering::SeqCst);
     let before = ALLOCATIONS.load(Ordering::SeqCst);
     ENABLED.store(true, Ordering::SeqCst);
     f();
@@ -87,7 +96,7 @@ fn rhs_does_not_allocate() {
             Parallelism::Serial => n == 0,
             _ => n < CALLS,
         };
-        let n = count(|| {
+        let n = count(par, || {
             for k in 0..CALLS {
                 a.rhs(&u, k as f64, &mut du).unwrap();
             }
@@ -99,7 +108,7 @@ fn rhs_does_not_allocate() {
                 .unwrap()
                 .with_source(|u: &[f64; 1], _x: &[f64; 3], _t: f64| [-0.1 * u[0]]);
         s.rhs(&u, 0.0, &mut du).unwrap();
-        let n = count(|| {
+        let n = count(par, || {
             for _ in 0..CALLS {
                 s.rhs(&u, 0.0, &mut du).unwrap();
             }
@@ -137,7 +146,7 @@ fn navier_stokes_rhs_does_not_allocate() {
             let mut du = vec![[0.0; 5]; u.len()];
             semi.rhs(&u, 0.0, &mut du).unwrap();
             const CALLS: usize = 20;
-            let n = count(|| {
+            let n = count(par, || {
                 for _ in 0..CALLS {
                     semi.rhs(&u, 0.0, &mut du).unwrap();
                 }
@@ -180,7 +189,7 @@ fn shock_capturing_does_not_allocate() {
         assert!(flagged > 0, "the jump must be flagged, or the FV path is not measured");
         const CALLS: usize = 20;
         let ok = |n: usize| if par == Parallelism::Serial { n == 0 } else { n < CALLS };
-        let n = count(|| {
+        let n = count(par, || {
             for _ in 0..CALLS {
                 dg.rhs(&u, 0.0, &mut du).unwrap();
             }
@@ -197,7 +206,7 @@ fn shock_capturing_does_not_allocate() {
             let mut fused = Dg::new(&cube, law, Rusanov, vol, bcs, params).unwrap();
             assert!(fused.space().is_affine(0));
             fused.rhs(&u, 0.0, &mut du).unwrap();
-            let n = count(|| {
+            let n = count(par, || {
                 for _ in 0..CALLS {
                     fused.rhs(&u, 0.0, &mut du).unwrap();
                 }
@@ -225,7 +234,7 @@ fn shock_capturing_does_not_allocate() {
         let mut limiter = ZhangShuLimiter::new(law);
         let mut v = u.clone();
         limiter.limit(&space, &mut v, 0.0).unwrap();
-        let n = count(|| {
+        let n = count(par, || {
             for _ in 0..CALLS {
                 v.copy_from_slice(&u);
                 limiter.limit(&space, &mut v, 0.0).unwrap();
@@ -254,6 +263,7 @@ where
     use kinspray::dg::{Extrapolation, ViscousScheme};
     use kinspray::riemann::Hllc;
     let space = space.clone();
+    let par = space.parallelism();
     let bcs = BoundaryConditions::new().with_all(mesh.boundary_tags(), || Extrapolation);
     let av = ArtificialViscosity::new(&space, law, sensor, ViscousScheme::Br1, bcs).unwrap();
     let top = av.fields(&space, u, 0.0).unwrap().viscosity.iter().copied().fold(0.0, f64::max);
@@ -263,7 +273,7 @@ where
     let mut semi = kinspray::dg::Semidiscretization::from_operator(space, hyp).with_operator(av);
     let mut du = vec![[0.0; 5]; u.len()];
     semi.rhs(u, 0.0, &mut du).unwrap();
-    count(|| {
+    count(par, || {
         for _ in 0..calls {
             semi.rhs(u, 0.0, &mut du).unwrap();
             semi.max_dt(u, 0.0, 1.0).unwrap();

@@ -38,10 +38,9 @@ pub struct HyperbolicOperator<const D: usize, const NV: usize, L, F, V> {
     /// The shape of the space it was built on: nodes, elements, degree,
     /// interior and boundary faces, boundary tags.
     shape: [usize; 6],
-    /// A step has begun and the pre-pass has not run in it yet.
-    step_begun: bool,
-    /// Some time integrator has announced a step ([`SpatialOperator::begin_step`]).
-    steps_announced: bool,
+    /// Evaluations left that keep the pre-pass of the step's start
+    /// ([`SpatialOperator::begin_step`] with [`super::PrePassFrequency::EveryStep`]).
+    kept_for: usize,
 }
 
 impl<const D: usize, const NV: usize, L, F, V> HyperbolicOperator<D, NV, L, F, V>
@@ -73,8 +72,7 @@ where
             volume_cache,
             scratch: Vec::new(),
             shape: space.shape(),
-            step_begun: false,
-            steps_announced: false,
+            kept_for: 0,
         })
     }
 
@@ -148,20 +146,10 @@ where
         t: f64,
         du: &mut [[f64; NV]],
     ) -> Result<(), DgError> {
-        let due = match self.volume.pre_pass_frequency() {
-            super::PrePassFrequency::EveryStage => true,
-            super::PrePassFrequency::EveryStep => self.step_begun || !self.steps_announced,
-        };
-        if self.volume.cache_len() > 0 && due {
-            self.step_begun = false;
-            let mut cache = std::mem::take(&mut self.volume_cache);
-            let r = self.volume.prepare(&self.law, space, u, t, &mut cache);
-            self.volume_cache = cache;
-            if r.is_err() {
-                // An inadmissible state is the more useful message, if there is one.
-                first_inadmissible(&self.law, space, u, t)?;
-                return r;
-            }
+        if self.kept_for > 0 {
+            self.kept_for -= 1;
+        } else {
+            self.pre_pass(space, u, t)?;
         }
         let mut face_flux = std::mem::take(&mut self.face_flux);
         let mut result = self.evaluate(space, u, t, &mut face_flux, du);
@@ -171,6 +159,21 @@ where
         }
         self.face_flux = face_flux;
         result
+    }
+
+    /// The volume integral's pre-pass into the cache (if it has one).
+    fn pre_pass(&mut self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64) -> Result<(), DgError> {
+        if self.volume.cache_len() == 0 {
+            return Ok(());
+        }
+        let mut cache = std::mem::take(&mut self.volume_cache);
+        let r = self.volume.prepare(&self.law, space, u, t, &mut cache);
+        self.volume_cache = cache;
+        if r.is_err() {
+            // An inadmissible state is the more useful message, if there is one.
+            first_inadmissible(&self.law, space, u, t)?;
+        }
+        r
     }
 
     /// The first inadmissible node in element order, else the first element
@@ -396,13 +399,19 @@ where
         }
     }
 
-    /// Marks the start of a step: a volume integral with
-    /// [`super::PrePassFrequency::EveryStep`] runs its pre-pass at the next
-    /// [`apply`](SpatialOperator::apply) and keeps it until the next step.
-    fn begin_step(&mut self, space: &DgSpace<D>, _u: &[[f64; NV]], _t: f64) -> Result<(), DgError> {
+    /// The start of a step: a volume integral with
+    /// [`super::PrePassFrequency::EveryStep`] runs its pre-pass on `u` now
+    /// and keeps it for the next `evaluations` [`apply`](SpatialOperator::apply)
+    /// calls (the step's own); with [`super::PrePassFrequency::EveryStage`]
+    /// nothing happens. A failed pre-pass keeps nothing.
+    fn begin_step(&mut self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64, evaluations: usize) -> Result<(), DgError> {
         self.check_space(space)?;
-        self.step_begun = true;
-        self.steps_announced = true;
+        self.kept_for = 0;
+        if self.volume.pre_pass_frequency() == super::PrePassFrequency::EveryStep && self.volume.cache_len() > 0 {
+            space.check_len("u", u.len())?;
+            self.pre_pass(space, u, t)?;
+            self.kept_for = evaluations;
+        }
         Ok(())
     }
 

@@ -35,10 +35,16 @@ pub trait SpatialOperator<const D: usize, const NV: usize>: Send {
         mode: Accumulate,
     ) -> Result<(), DgError>;
 
-    /// A time step starts from `u` at `t` (called once per step, before its
-    /// first [`apply`](Self::apply), by the semidiscretization's time
-    /// integrators). Default: nothing.
-    fn begin_step(&mut self, _space: &DgSpace<D>, _u: &[[f64; NV]], _t: f64) -> Result<(), DgError> {
+    /// A time step starts from `u` at `t` and will evaluate the next
+    /// `evaluations` [`apply`](Self::apply) calls (called once per step by
+    /// the semidiscretization's time integrators). Default: nothing.
+    fn begin_step(
+        &mut self,
+        _space: &DgSpace<D>,
+        _u: &[[f64; NV]],
+        _t: f64,
+        _evaluations: usize,
+    ) -> Result<(), DgError> {
         Ok(())
     }
 

@@ -105,14 +105,15 @@ impl<const D: usize, const NV: usize, H: SpatialOperator<D, NV>> Semidiscretizat
         Ok(())
     }
 
-    /// Tells every operator that a time step starts from `u` at `t`
+    /// Tells every operator that a time step starts from `u` at `t` and
+    /// will evaluate `evaluations` right-hand sides
     /// ([`SpatialOperator::begin_step`]); the time integrators call it
     /// through [`OdeSystem::begin_step`]. Errors as the operators'.
-    pub fn begin_step(&mut self, u: &[[f64; NV]], t: f64) -> Result<(), DgError> {
+    pub fn begin_step(&mut self, u: &[[f64; NV]], t: f64, evaluations: usize) -> Result<(), DgError> {
         self.space.check_len("u", u.len())?;
-        self.first.begin_step(&self.space, u, t)?;
+        self.first.begin_step(&self.space, u, t, evaluations)?;
         for op in &mut self.added {
-            op.begin_step(&self.space, u, t)?;
+            op.begin_step(&self.space, u, t, evaluations)?;
         }
         Ok(())
     }
@@ -231,9 +232,9 @@ impl<const D: usize, const NV: usize, H: SpatialOperator<D, NV>> OdeSystem for S
         Semidiscretization::rhs(self, u, t, du)
     }
 
-    fn begin_step(&mut self, t: f64, y: &[f64]) -> Result<(), DgError> {
+    fn begin_step(&mut self, t: f64, y: &[f64], evaluations: usize) -> Result<(), DgError> {
         let u = nodal(self, y, "y")?;
-        Semidiscretization::begin_step(self, u, t)
+        Semidiscretization::begin_step(self, u, t, evaluations)
     }
 
     fn limit(&mut self, t: f64, y: &mut [f64]) -> Result<(), DgError> {

@@ -225,7 +225,7 @@ pub fn steady_state<const D: usize, const NV: usize, H: SpatialOperator<D, NV>>(
             let reason = format!("iteration {iteration}: no finite positive step ({:e}) in this element", dt[e]);
             return Err(semi.space().state_error(t, e, 0, &u[i], reason));
         }
-        semi.begin_step(u, t).map_err(at)?;
+        semi.begin_step(u, t, s).map_err(at)?;
         semi.rhs(u, t, &mut k[0]).map_err(at)?;
         let r = residual(&k[0], &weights, volume);
         let r0 = *initial.get_or_insert(r);

@@ -69,16 +69,19 @@ impl<'a> ElementContext<'a> {
 
 /// How often a volume integral's pre-pass ([`VolumeIntegral::prepare`]) runs.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub enum PrePassFrequency {
     /// Before every right-hand side (every Runge–Kutta stage). The default.
     #[default]
     EveryStage,
-    /// At the first right-hand side of each time step, kept for the step's
-    /// other stages (FLEXI offers this for its shock indicator). It takes
-    /// effect only where the time integrator announces its steps
-    /// ([`crate::ode::OdeSystem::begin_step`]: the Runge–Kutta integrators
-    /// and the steady-state driver); an operator that has never been told
-    /// of a step runs the pre-pass every time, as [`Self::EveryStage`].
+    /// Once per time step, at its start state, and kept for the step's own
+    /// right-hand sides (FLEXI offers this for its shock indicator). It
+    /// takes effect only where the time integrator announces its steps
+    /// ([`crate::ode::OdeSystem::begin_step`], which says how many
+    /// right-hand sides follow: the Runge–Kutta integrators and the
+    /// steady-state driver); every other evaluation (another integrator, a
+    /// diagnostic `rhs` call, a right-hand side after the step's own) runs
+    /// the pre-pass, as [`Self::EveryStage`].
     EveryStep,
 }
 

@@ -60,12 +60,15 @@ pub trait OdeSystem {
     }
 
     /// Called by the Runge–Kutta integrators (and [`crate::dg::steady`])
-    /// once at the start of every step (every attempt of an adaptive one),
-    /// with the step's start time and state, before its first right-hand
-    /// side. A discretisation may refresh per-step data there, e.g. a
-    /// shock indicator evaluated once per step
-    /// ([`crate::dg::PrePassFrequency::EveryStep`]). Default: nothing.
-    fn begin_step(&mut self, _t: f64, _y: &[f64]) -> Result<(), Self::Error> {
+    /// at the start of every step (every attempt of an adaptive one) with
+    /// the step's start time and state, and the number of right-hand sides
+    /// the step will evaluate next (its stages, less one where the first is
+    /// reused). A discretisation may evaluate per-step data there and keep
+    /// it for exactly those evaluations, e.g. a shock indicator once per
+    /// step ([`crate::dg::PrePassFrequency::EveryStep`]); any other
+    /// evaluation is then unaffected. An error stops the integration
+    /// (reported as a failed right-hand side at `t`). Default: nothing.
+    fn begin_step(&mut self, _t: f64, _y: &[f64], _evaluations: usize) -> Result<(), Self::Error> {
         Ok(())
     }
 

@@ -627,7 +627,7 @@ fn sod_blended(frequency: kinspray::dg::PrePassFrequency) -> (Dg<1, 3, Euler<1>,
     let mesh = CartesianMesh::<1>::cube(0.0, 1.0, 20, false).build().unwrap();
     let bcs = BoundaryConditions::new().with_all(mesh.boundary_tags(), || Extrapolation);
     let vol = SubcellBlending::new(WeakForm, Hllc::default(), HennemannGassner::new(DensityTimesPressure))
-        .with_frequency(frequency);
+        .with_pre_pass_frequency(frequency);
     let dg =
         Dg::new(&mesh, euler::<1>(), Hllc::default(), vol, bcs, DgParams { degree: 3, ..Default::default() }).unwrap();
     let (l, r) = (state::<1, 3>(1.0, [0.0], 1e5), state::<1, 3>(0.125, [0.0], 1e4));
@@ -640,69 +640,84 @@ type SodBlend = SubcellBlending<WeakForm, Hllc, HennemannGassner<DensityTimesPre
 #[test]
 fn blending_factors_once_per_step_are_those_of_the_step_start() {
     use kinspray::dg::PrePassFrequency::{EveryStage, EveryStep};
-    use kinspray::ode::LowStorageRk;
-    let (mut per_step, u0) = sod_blended(EveryStep);
-    let (mut per_stage, _) = sod_blended(EveryStage);
-    assert_eq!(per_step.first_operator().volume_integral().frequency(), EveryStep);
-    let dt = per_step.max_dt(&u0, 0.0, 0.5).unwrap();
+    use kinspray::ode::{ButcherTableau, ExplicitRungeKutta, LowStorageRk};
+    let (_, u0) = sod_blended(EveryStep);
     let n = u0.len() * 3;
-    // The factors of the start state, from one right-hand side.
-    let (mut reference, _) = sod_blended(EveryStage);
     let mut du = vec![[0.0; 3]; u0.len()];
-    let mut y = u0.as_flattened().to_vec();
-    let mut z = y.clone();
-    let mut rk = LowStorageRk::carpenter_kennedy_rk45(n);
-    for k in 0..10 {
-        let t = k as f64 * dt;
-        let (start, _) = y.as_chunks::<3>();
-        reference.rhs(start, t, &mut du).unwrap();
-        rk.step(&mut per_step, t, &mut y, dt, None).unwrap();
-        // After five stages the per-step factors are still the start state's, bit for bit.
-        assert_eq!(per_step.first_operator().volume_cache(), reference.first_operator().volume_cache(), "step {k}");
-        rk.step(&mut per_stage, t, &mut z, dt, None).unwrap();
-    }
-    // Per stage they are the last stage's: not the start state's (the shock moves).
-    let (last, _) = z.as_chunks::<3>();
-    reference.rhs(last, 9.0 * dt, &mut du).unwrap();
-    assert_ne!(per_stage.first_operator().volume_cache(), per_step.first_operator().volume_cache());
-    // Both runs stay close: the lagging factors change the solution by a little.
-    // Measured relative L1 differences after 10 steps: 7.2e-4 (density),
-    // 7.2e-3 (momentum, which lives only between the waves), 8.9e-4 (energy).
-    for (c, bound) in [(0, 1.5e-3), (1, 1.5e-2), (2, 2e-3)] {
-        let (a, b) = (y.iter().skip(c).step_by(3), z.iter().skip(c).step_by(3));
-        let diff: f64 = a.zip(b.clone()).map(|(a, b)| (a - b).abs()).sum();
-        let scale: f64 = b.map(|b| b.abs()).sum();
-        assert!(diff > 0.0 && diff < bound * scale, "variable {c}: relative L1 difference {:e}", diff / scale);
+    // Low-storage (5 stages) and classical RK4: after each step the factors
+    // are the step-start state's, bit for bit, with the factors once per step.
+    for scheme in ["low-storage", "rk4"] {
+        let (mut per_step, _) = sod_blended(EveryStep);
+        let (mut per_stage, _) = sod_blended(EveryStage);
+        let (mut reference, _) = sod_blended(EveryStage);
+        let dt = per_step.max_dt(&u0, 0.0, 0.4).unwrap();
+        let mut ls = LowStorageRk::carpenter_kennedy_rk45(n);
+        let mut rk4 = ExplicitRungeKutta::new(ButcherTableau::rk4(), n);
+        let (mut y, mut z) = (u0.as_flattened().to_vec(), u0.as_flattened().to_vec());
+        let mut differ = false;
+        for k in 0..10 {
+            let t = k as f64 * dt;
+            let (start, _) = y.as_chunks::<3>();
+            reference.rhs(start, t, &mut du).unwrap();
+            if scheme == "rk4" {
+                rk4.step(&mut per_step, t, &mut y, dt, None).unwrap();
+                rk4.step(&mut per_stage, t, &mut z, dt, None).unwrap();
+            } else {
+                ls.step(&mut per_step, t, &mut y, dt, None).unwrap();
+                ls.step(&mut per_stage, t, &mut z, dt, None).unwrap();
+            }
+            let want = reference.first_operator().volume_cache();
+            assert_eq!(per_step.first_operator().volume_cache(), want, "{scheme} step {k}");
+            // Per stage they are the last stage's, which differ from the start state's in some steps
+            // (the factors are clamped to 0 and 0.5 in most elements, so not in every step).
+            differ |= per_stage.first_operator().volume_cache() != want;
+        }
+        assert!(differ, "{scheme}: the per-stage factors never differed from the step-start ones");
+        // Both runs stay close. Measured relative L1 differences after 10
+        // low-storage steps: 7.2e-4 (density), 7.2e-3 (momentum, which lives
+        // only between the waves), 8.9e-4 (energy).
+        for (c, bound) in [(0, 1.5e-3), (1, 1.5e-2), (2, 2e-3)] {
+            let (a, b) = (y.iter().skip(c).step_by(3), z.iter().skip(c).step_by(3));
+            let diff: f64 = a.zip(b.clone()).map(|(a, b)| (a - b).abs()).sum();
+            let scale: f64 = b.map(|b| b.abs()).sum();
+            assert!(diff > 0.0 && diff < bound * scale, "{scheme} variable {c}: relative L1 {:e}", diff / scale);
+        }
     }
 }
 
 #[test]
-fn without_announced_steps_the_per_step_factors_are_evaluated_every_time() {
+fn per_step_factors_are_kept_only_for_the_step_own_evaluations() {
     use kinspray::dg::PrePassFrequency::{EveryStage, EveryStep};
     let (mut per_step, u0) = sod_blended(EveryStep);
     let (mut per_stage, _) = sod_blended(EveryStage);
-    // Bare right-hand sides (no integrator announcing steps): the same as per stage, bit for bit.
     let (mut a, mut b) = (vec![[0.0; 3]; u0.len()], vec![[0.0; 3]; u0.len()]);
-    let mut u = u0.clone();
-    for k in 0..3 {
-        per_step.rhs(&u, 0.0, &mut a).unwrap();
-        per_stage.rhs(&u, 0.0, &mut b).unwrap();
-        assert_eq!(a, b, "call {k}");
+    // Another state with other factors: the jump one element to the right.
+    let (l, r) = (state::<1, 3>(1.0, [0.0], 1e5), state::<1, 3>(0.125, [0.0], 1e4));
+    let u = per_stage.project(|x| if x[0] < 0.55 { l } else { r });
+    // Without an announced step: the same as per stage, bit for bit.
+    for v in [&u0, &u] {
+        per_step.rhs(v, 0.0, &mut a).unwrap();
+        per_stage.rhs(v, 0.0, &mut b).unwrap();
+        assert_eq!(a, b);
         assert_eq!(per_step.first_operator().volume_cache(), per_stage.first_operator().volume_cache());
-        for (ui, di) in u.iter_mut().zip(&a) {
-            for c in 0..3 {
-                ui[c] += 1e-5 * di[c];
-            }
-        }
     }
-    // Once a step is announced, the factors are kept until the next one.
-    per_step.begin_step(&u0, 0.0).unwrap();
-    per_step.rhs(&u0, 0.0, &mut a).unwrap();
-    let kept = per_step.first_operator().volume_cache().to_vec();
-    per_step.rhs(&u, 0.0, &mut a).unwrap();
-    assert_eq!(per_step.first_operator().volume_cache(), &kept[..]);
-    per_step.begin_step(&u, 0.0).unwrap();
-    per_step.rhs(&u, 0.0, &mut a).unwrap();
+    per_stage.rhs(&u0, 0.0, &mut b).unwrap();
+    let start = per_stage.first_operator().volume_cache().to_vec();
     per_stage.rhs(&u, 0.0, &mut b).unwrap();
-    assert_eq!(per_step.first_operator().volume_cache(), per_stage.first_operator().volume_cache());
+    let moved = per_stage.first_operator().volume_cache().to_vec();
+    assert_ne!(start, moved, "the test needs states with different factors");
+    // A step of two evaluations from u0: both keep u0's factors, the third evaluates afresh.
+    per_step.begin_step(&u0, 0.0, 2).unwrap();
+    assert_eq!(per_step.first_operator().volume_cache(), &start[..]);
+    for k in 0..2 {
+        per_step.rhs(&u, 0.0, &mut a).unwrap();
+        assert_eq!(per_step.first_operator().volume_cache(), &start[..], "evaluation {k}");
+    }
+    per_step.rhs(&u, 0.0, &mut a).unwrap();
+    assert_eq!(per_step.first_operator().volume_cache(), &moved[..]);
+    assert_eq!(a, b);
+    // With the factors per stage, an announced step changes nothing.
+    per_stage.begin_step(&u0, 0.0, 2).unwrap();
+    per_stage.rhs(&u, 0.0, &mut b).unwrap();
+    assert_eq!(per_stage.first_operator().volume_cache(), &moved[..]);
 }

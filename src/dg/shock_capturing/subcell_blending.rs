@@ -67,17 +67,13 @@ impl<V, F, B> SubcellBlending<V, F, B> {
 
     /// The blending factors evaluated before every stage (the default,
     /// [`PrePassFrequency::EveryStage`]) or once per time step
-    /// ([`PrePassFrequency::EveryStep`]: at the step's first right-hand
-    /// side, kept for its other stages; the indicator's cost divided by the
-    /// stages, at the price of factors that lag the stage states).
-    pub fn with_frequency(mut self, frequency: PrePassFrequency) -> Self {
+    /// ([`PrePassFrequency::EveryStep`]: at the step's start state, kept
+    /// for its stages; the indicator's cost divided by the stages, at the
+    /// price of factors that lag the stage states). The frequency is
+    /// [`VolumeIntegral::pre_pass_frequency`].
+    pub fn with_pre_pass_frequency(mut self, frequency: PrePassFrequency) -> Self {
         self.frequency = frequency;
         self
-    }
-
-    /// How often the blending factors are evaluated.
-    pub fn frequency(&self) -> PrePassFrequency {
-        self.frequency
     }
 
     /// The high-order volume integral.

@@ -57,8 +57,8 @@ impl ExplicitRungeKutta {
         first_stage_known: bool,
         hook: &mut Option<StageHook<'_>>,
     ) -> Result<(), OdeError> {
-        sys.begin_step(t, y).map_err(|e| OdeError::rhs(t, e))?;
         let s = self.tableau.stages();
+        sys.begin_step(t, y, s - usize::from(first_stage_known)).map_err(|e| OdeError::rhs(t, e))?;
         for i in 0..s {
             if i == 0 && first_stage_known {
                 continue;

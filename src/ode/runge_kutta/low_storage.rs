@@ -149,7 +149,7 @@ impl LowStorageRk {
     ) -> Result<(), OdeError> {
         check_size(self.f.len(), y.len())?;
         check_step(t, h)?;
-        sys.begin_step(t, y).map_err(|e| OdeError::rhs(t, e))?;
+        sys.begin_step(t, y, self.a.len()).map_err(|e| OdeError::rhs(t, e))?;
         for i in 0..self.a.len() {
             let ti = t + self.c[i] * h;
             sys.rhs(ti, y, &mut self.f).map_err(|e| OdeError::rhs(ti, e))?;
