@@ -105,7 +105,7 @@ fn hydro_study(quick: bool) -> Result<StudyOutput, kinspray::Error> {
     results.push(r);
 
     // Noh, cylindrical (planar grid) and spherical (r-z).
-    let ns = pick(&[50, 100], &[50, 100, 200, 400]);
+    let ns = pick(&[50, 100], &[50, 100, 200, 400, 800]);
     for (case, geometry, exact) in
         [("noh-cylindrical", Geometry::Planar, 16.0), ("noh-spherical", Geometry::Axisymmetric, 64.0)]
     {
