@@ -466,3 +466,44 @@ fn bad_settings_and_states_are_errors() {
     let v = other.project(bubble);
     assert!(av.max_dt(&other, &v, 0.0, 1.0).is_err());
 }
+
+/// With the viscosity once per step, the step's own right-hand sides use the
+/// viscosity of the step's start state, and every other evaluation its own.
+#[test]
+fn per_step_viscosity_is_kept_only_for_the_step_own_evaluations() {
+    use kinspray::dg::PrePassFrequency::{EveryStage, EveryStep};
+    let mesh = perturbed_square(8);
+    let space = DgSpace::new(&mesh, DgParams { degree: 3, ..Default::default() }).unwrap();
+    let pp = || PerssonPeraire::new(Density);
+    let mut per_step = av2(&space, pp()).with_pre_pass_frequency(EveryStep);
+    let mut per_stage = av2(&space, pp()).with_pre_pass_frequency(EveryStage);
+    let u0 = space.project(bubble);
+    // Another state with another viscosity: the bubble shifted by an element.
+    let u = space.project(|x: &[f64; 2]| bubble(&[x[0] - 0.125, x[1]]));
+    let (mut a, mut b) = (vec![[0.0; 4]; u0.len()], vec![[0.0; 4]; u0.len()]);
+    let rhs = |op: &mut ArtificialViscosity<2, 4, Euler<2>, Pp>, v: &[[f64; 4]], out: &mut Vec<[f64; 4]>| {
+        op.apply(&space, v, 0.0, out, Accumulate::Overwrite).unwrap();
+    };
+    // Without an announced step: the same as per stage, bit for bit.
+    for v in [&u0, &u] {
+        rhs(&mut per_step, v, &mut a);
+        rhs(&mut per_stage, v, &mut b);
+        assert_eq!(a, b);
+    }
+    assert!(a.iter().any(|d| d.iter().any(|x| *x != 0.0)), "the states must get viscosity");
+    // A step of two evaluations from u0: the first at u0 is the per-stage one,
+    // the second (at u) keeps u0's viscosity, the third evaluates afresh.
+    per_step.begin_step(&space, &u0, 0.0, 2).unwrap();
+    rhs(&mut per_step, &u0, &mut a);
+    rhs(&mut per_stage, &u0, &mut b);
+    assert_eq!(a, b);
+    rhs(&mut per_step, &u, &mut a);
+    rhs(&mut per_stage, &u, &mut b);
+    assert_ne!(a, b, "u0's viscosity applied to u differs from u's own");
+    rhs(&mut per_step, &u, &mut a);
+    assert_eq!(a, b);
+    // Per stage an announced step changes nothing.
+    per_stage.begin_step(&space, &u0, 0.0, 2).unwrap();
+    rhs(&mut per_stage, &u, &mut a);
+    assert_eq!(a, b);
+}

@@ -48,7 +48,8 @@ use crate::dg::kernel::{KernelJob, LineLength, dispatch};
 use crate::dg::parabolic::for_each_chunk;
 use crate::dg::space::check_cfl;
 use crate::dg::{
-    Accumulate, BoundaryConditions, DgError, DgOperators, DgSpace, ParabolicOperator, SpatialOperator, ViscousScheme,
+    Accumulate, BoundaryConditions, DgError, DgOperators, DgSpace, ParabolicOperator, PrePassFrequency,
+    SpatialOperator, ViscousScheme,
 };
 use crate::equations::{ConservationLaw, DiffusiveLaw, StateError};
 use crate::real::Real;
@@ -313,6 +314,12 @@ pub struct ArtificialViscosity<const D: usize, const NV: usize, L, S> {
     /// Whether the last [`SpatialOperator::apply`] had any viscosity (else
     /// the inner operator's boundary fluxes are stale and zero is right).
     active: bool,
+    /// How often the sensor and the viscosity field are evaluated.
+    frequency: PrePassFrequency,
+    /// Evaluations left that keep the viscosity of the step's start, and
+    /// whether it has any ([`SpatialOperator::begin_step`]).
+    kept_for: usize,
+    kept_active: bool,
 }
 
 impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySensor<D, NV, L>>
@@ -377,7 +384,45 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
         let mut inner = inner;
         // Full length from the start: `apply` swaps it with the field's nodes.
         *inner.node_scale_mut() = vec![0.0; space.n_nodes()];
-        Ok(Self { law, sensor, inner, size, volume, face_weight, links, field: Mutex::new(field), active: false })
+        Ok(Self {
+            law,
+            sensor,
+            inner,
+            size,
+            volume,
+            face_weight,
+            links,
+            field: Mutex::new(field),
+            active: false,
+            frequency: PrePassFrequency::EveryStage,
+            kept_for: 0,
+            kept_active: false,
+        })
+    }
+
+    /// The viscosity evaluated before every stage (the default,
+    /// [`PrePassFrequency::EveryStage`]) or once per time step, at its start
+    /// state, and kept for the step's own right-hand sides
+    /// ([`PrePassFrequency::EveryStep`], through
+    /// [`SpatialOperator::begin_step`]; every other evaluation, and
+    /// [`SpatialOperator::max_dt`], evaluates afresh).
+    pub fn with_pre_pass_frequency(mut self, frequency: PrePassFrequency) -> Self {
+        self.frequency = frequency;
+        self
+    }
+
+    /// The sensor pass into the inner operator's node scale; whether any
+    /// element has viscosity.
+    fn refresh(&mut self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64) -> Result<bool, DgError> {
+        // The buffers leave the lock while `evaluate` borrows `self` (moving
+        // and swapping the vectors allocates nothing).
+        let mut field = std::mem::take(self.field.get_mut().unwrap_or_else(PoisonError::into_inner));
+        let result = self.evaluate(space, u, t, &mut field);
+        if let Ok(true) = result {
+            std::mem::swap(self.inner.node_scale_mut(), &mut field.node);
+        }
+        *self.field.get_mut().unwrap_or_else(PoisonError::into_inner) = field;
+        result
     }
 
     /// The sensor.
@@ -486,15 +531,14 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
         self.inner.check(space, u.len())?;
         space.check_len("du", du.len())?;
         self.active = false;
-        // The buffers leave the lock while `evaluate` borrows `self` (moving
-        // and swapping the vectors allocates nothing).
-        let mut field = std::mem::take(self.field.get_mut().unwrap_or_else(PoisonError::into_inner));
-        let result = self.evaluate(space, u, t, &mut field);
-        if let Ok(true) = result {
-            std::mem::swap(self.inner.node_scale_mut(), &mut field.node);
-        }
-        *self.field.get_mut().unwrap_or_else(PoisonError::into_inner) = field;
-        if !result? {
+        let viscous = if self.kept_for > 0 {
+            self.kept_for -= 1;
+            self.kept_active
+        } else {
+            self.kept_for = 0;
+            self.refresh(space, u, t)?
+        };
+        if !viscous {
             if mode == Accumulate::Overwrite {
                 du.iter_mut().for_each(|d| *d = [0.0; NV]);
             }
@@ -502,6 +546,19 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
         }
         self.inner.apply(space, u, t, du, mode)?;
         self.active = true;
+        Ok(())
+    }
+
+    /// With [`PrePassFrequency::EveryStep`], evaluates the viscosity of `u`
+    /// and keeps it for the next `evaluations` right-hand sides; a failure
+    /// keeps nothing. Nothing with [`PrePassFrequency::EveryStage`].
+    fn begin_step(&mut self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64, evaluations: usize) -> Result<(), DgError> {
+        self.inner.check(space, u.len())?;
+        self.kept_for = 0;
+        if self.frequency == PrePassFrequency::EveryStep {
+            self.kept_active = self.refresh(space, u, t)?;
+            self.kept_for = evaluations;
+        }
         Ok(())
     }
 
