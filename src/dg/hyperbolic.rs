@@ -406,9 +406,9 @@ where
     /// nothing happens. A failed pre-pass keeps nothing.
     fn begin_step(&mut self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64, evaluations: usize) -> Result<(), DgError> {
         self.check_space(space)?;
+        space.check_len("u", u.len())?;
         self.kept_for = 0;
         if self.volume.pre_pass_frequency() == super::PrePassFrequency::EveryStep && self.volume.cache_len() > 0 {
-            space.check_len("u", u.len())?;
             self.pre_pass(space, u, t)?;
             self.kept_for = evaluations;
         }

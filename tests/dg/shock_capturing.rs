@@ -721,3 +721,21 @@ fn per_step_factors_are_kept_only_for_the_step_own_evaluations() {
     per_stage.rhs(&u, 0.0, &mut b).unwrap();
     assert_eq!(per_stage.first_operator().volume_cache(), &moved[..]);
 }
+
+#[test]
+fn begin_step_refuses_a_state_of_another_size() {
+    use kinspray::dg::PrePassFrequency::{EveryStage, EveryStep};
+    use kinspray::ode::OdeSystem;
+    for frequency in [EveryStage, EveryStep] {
+        let (mut dg, u0) = sod_blended(frequency);
+        match dg.begin_step(&u0[1..], 0.0, 5) {
+            Err(DgError::SizeMismatch { what, .. }) => assert_eq!(what, "u", "{frequency:?}"),
+            other => panic!("{frequency:?}: {other:?}"),
+        }
+        let y = u0.as_flattened();
+        assert!(OdeSystem::begin_step(&mut dg, 0.0, &y[1..], 5).is_err(), "{frequency:?}");
+        // Nothing was kept: the next right-hand side evaluates the factors afresh.
+        let mut du = vec![[0.0; 3]; u0.len()];
+        dg.rhs(&u0, 0.0, &mut du).unwrap();
+    }
+}

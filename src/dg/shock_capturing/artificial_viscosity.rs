@@ -535,7 +535,6 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
             self.kept_for -= 1;
             self.kept_active
         } else {
-            self.kept_for = 0;
             self.refresh(space, u, t)?
         };
         if !viscous {

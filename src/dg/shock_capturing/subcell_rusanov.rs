@@ -268,15 +268,15 @@ mod tests {
             .map(|ui| law.flux_contravariant(ui, &ja).iter().flatten().fold(0.0f64, |a, v| a.max(v.abs())))
             .fold(0.0, f64::max)
             / op.weights().iter().fold(f64::INFINITY, |a, &w| a.min(w));
-        for i in 0..nn {
+        assert_close(&fused, &generic, 1e-13 * scale, &format!("D={D} N={degree} α={alpha}"));
+    }
+
+    /// Every entry of `a` within `tol` of `b`'s.
+    fn assert_close<const NV: usize>(a: &[[f64; NV]], b: &[[f64; NV]], tol: f64, what: &str) {
+        assert_eq!(a.len(), b.len(), "{what}");
+        for (i, (x, y)) in a.iter().zip(b).enumerate() {
             for k in 0..NV {
-                let diff = (fused[i][k] - generic[i][k]).abs();
-                assert!(
-                    diff <= 1e-13 * scale,
-                    "D={D} N={degree} α={alpha} node {i} var {k}: fused {} generic {}",
-                    fused[i][k],
-                    generic[i][k]
-                );
+                assert!((x[k] - y[k]).abs() <= tol, "{what} node {i} var {k}: {} against {}", x[k], y[k]);
             }
         }
     }
@@ -302,17 +302,7 @@ mod tests {
         let mut generic = vec![[0.0; NV]; nn];
         subcell_finite_volume(&law, &Rusanov, &op, Dynamic(n), weight, &u, &metric, &mut generic);
         let scale = generic.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
-        for i in 0..nn {
-            for k in 0..NV {
-                let diff = (nodal[i][k] - generic[i][k]).abs();
-                assert!(
-                    diff <= 1e-12 * scale,
-                    "D={D} N={degree} node {i} var {k}: nodal {} generic {}",
-                    nodal[i][k],
-                    generic[i][k]
-                );
-            }
-        }
+        assert_close(&nodal, &generic, 1e-12 * scale, &format!("D={D} N={degree}"));
     }
 
     /// A law without wave-speed parts is left to the per-interface path.

@@ -209,7 +209,7 @@ pub fn water_air_measures(h: &Hydro<1>, t: f64) -> (f64, f64, f64) {
 /// misclassified leaves have random signs). With Youngs' normals these runs
 /// and the same runs with 16^D (12^3) sampled points per cell gave L1 errors
 /// within 2.5 % of each other (2026-12-22).
-pub const fn ball_depth(dim: usize) -> u32 {
+const fn ball_depth(dim: usize) -> u32 {
     if dim <= 2 { 10 } else { 8 }
 }
 
@@ -262,7 +262,7 @@ pub fn ball_measures<const D: usize>(h: &Hydro<D>) -> (f64, f64) {
 /// cell each, so the error is at most about $c\,2^{-\mathrm{depth}}$ of the
 /// cell volume and, the misclassifications having random signs, typically
 /// far less.
-pub fn ball_fraction<const D: usize>(lo: [f64; D], h: f64, centre: [f64; D], radius: f64, depth: u32) -> f64 {
+fn ball_fraction<const D: usize>(lo: [f64; D], h: f64, centre: [f64; D], radius: f64, depth: u32) -> f64 {
     let r2 = radius * radius;
     let (mut near, mut far) = (0.0, 0.0);
     for d in 0..D {
