@@ -1,4 +1,5 @@
-//! The DG right-hand side allocates nothing after setup (issue #2, item 7).
+//! The DG right-hand side (issue #2, item 7) and the fixed-step Adams batch
+//! (issue #12) allocate nothing in their loops after setup.
 //! A counting global allocator (this test binary only) counts every
 //! allocation made while the right-hand side runs.
 //!
@@ -279,4 +280,50 @@ where
             semi.max_dt(u, 0.0, 1.0).unwrap();
         }
     })
+}
+
+/// The fixed-step Adams batch allocates per call (one scratch set per rayon
+/// split: about 65 allocations on one thread, 180-210 on two), never per step
+/// or per block: 2 000 steps allocate no more than twice what 10 steps do
+/// (rayon's splits vary) and far fewer than one allocation per step.
+#[test]
+fn fixed_step_adams_batch_allocates_per_call_not_per_step() {
+    let _one = lock();
+    use kinspray::ode::{AbmParams, AdamsFixedBatch, BlockSystem, LaneFailures, StepControl};
+    struct Relax;
+    impl BlockSystem for Relax {
+        fn dim(&self) -> usize {
+            2
+        }
+        fn rhs(&self, _first: usize, _t: f64, y: &[f64], dy: &mut [f64], _f: &mut LaneFailures<'_>) {
+            let len = y.len() / 2;
+            dy[..len].copy_from_slice(&y[len..]);
+            for j in 0..len {
+                dy[len + j] = (100.0 * (1.0 + 0.5 * (628.0 * y[j]).sin()) - y[len + j]) * 1e5;
+            }
+        }
+    }
+    let p = AbmParams { control: StepControl::Fixed { h: 1e-6 }, ..AbmParams::default() };
+    let y0: Vec<f64> = (0..5000).flat_map(|i| [1e-6 * i as f64, 0.0]).collect();
+    for par in [Parallelism::Serial, Parallelism::Rayon] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(if par == Parallelism::Serial { 1 } else { 2 })
+            .build()
+            .unwrap();
+        let mut calls = vec![];
+        for steps in [10u32, 2000] {
+            let mut b = AdamsFixedBatch::new(2, p, 0.0, y0.clone()).unwrap();
+            pool.install(|| b.integrate(&Relax, 1e-6).unwrap()); // warm-up: start-up, pool threads
+            let n = count(Parallelism::Rayon, || {
+                pool.install(|| b.integrate(&Relax, 1e-6 * f64::from(steps)).unwrap());
+            });
+            calls.push(n);
+        }
+        assert!(
+            calls[1] <= 2 * calls[0] + 20 && calls[1] < 500,
+            "{par:?}: 10 steps allocated {}, 2000 steps {}",
+            calls[0],
+            calls[1]
+        );
+    }
 }

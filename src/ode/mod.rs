@@ -31,8 +31,9 @@ mod runge_kutta;
 pub mod stability;
 
 pub use adams::{
-    AbmMode, AbmOutcome, AbmParams, AbmStats, AdamsBashforthMoulton, AdamsBatch, BatchOutcome, BatchSystem, MAX_ORDER,
-    Rational, StepControl, StiffnessPolicy, adams_bashforth, adams_bashforth_error_constant, adams_moulton,
+    AbmMode, AbmOutcome, AbmParams, AbmStats, AdamsBashforthMoulton, AdamsBatch, AdamsFixedBatch, BatchOutcome,
+    BatchSystem, BlockSystem, DEFAULT_BLOCK_SIZE, EACH_SYSTEM_MAX_DIM, EachSystem, LaneFailures, MAX_ORDER, Rational,
+    StepControl, StiffnessPolicy, adams_bashforth, adams_bashforth_error_constant, adams_moulton,
     adams_moulton_error_constant,
 };
 pub use driver::{MAX_STEP_HALVINGS, TimeIntegrator, TimeStep};

@@ -4,4 +4,5 @@
 //! so the suite links a few binaries instead of two dozen.
 
 mod adams;
+mod adams_fixed;
 mod runge_kutta;

@@ -31,8 +31,9 @@ fn params<const D: usize>(t_max: f64, lower: [f64; D], upper: [f64; D]) -> Track
 
 /// Stokes relaxation in uniform flow: v = U(1 - e^{-t/tau}), x = U(t - tau(1 - e^{-t/tau}));
 /// the hit on the wall x = X happens where x(t) = X with velocity v(t).
-#[test]
-fn stokes_relaxation_hits_the_wall_as_the_exact_solution_does() {
+/// Uniform flow U = 10 m/s onto the wall x = 0.05 m, a 20 µm particle of
+/// 2500 kg/m³: (field, particle, tau, walls, U, wall position).
+fn stokes_wall_case() -> (UniformFlow<2>, ParticleProps, f64, Vec<Wall>, f64, f64) {
     let u = 10.0;
     let field = UniformFlow { state: gas([u, 0.0]), gamma: 1.4, r_gas: 287.05 };
     let p = ParticleProps { diameter: 20e-6, density: 2500.0 };
@@ -41,6 +42,12 @@ fn stokes_relaxation_hits_the_wall_as_the_exact_solution_does() {
     // Wall x = X from (X, 1) down to (X, -1): tangent (0, -1), normal (+1, 0)... fluid on the left
     // of a->b must face the particle (x < X): from (X, -1) up to (X, 1) gives normal (-1, 0).
     let walls = vec![Wall { a: [x_wall, -1.0], b: [x_wall, 1.0], tag: "target".into() }];
+    (field, p, tau, walls, u, x_wall)
+}
+
+#[test]
+fn stokes_relaxation_hits_the_wall_as_the_exact_solution_does() {
+    let (field, p, tau, walls, u, x_wall) = stokes_wall_case();
     let r = track(&field, &walls, p, &[start([0.0, 0.0], [0.0, 0.0])], params(1.0, [-1.0, -1.0], [1.0, 1.0])).unwrap();
     assert_eq!(r.outcomes[0], Outcome::Hit { wall: 0 });
     let hit = &r.impacts[0];
@@ -164,4 +171,39 @@ fn particle_in_linear_shear_follows_the_exact_trajectory() {
     assert!((hit.position - (y + 1.0)).abs() < 1e-8, "y: {} vs {}", hit.position - 1.0, y);
     assert!((hit.normal_velocity - vx).abs() < 1e-6 * vx.abs(), "vx {} vs {vx}", hit.normal_velocity);
     assert!((hit.tangential_velocity - vy).abs() < 1e-6 * kick, "vy {} vs {vy}", hit.tangential_velocity);
+}
+
+/// With fixed steps the tracker runs on the block-wise fixed-step batch
+/// (issue #12): the same wall hit as the exact solution and the adaptive run,
+/// and trajectories sampled off the step grid.
+#[test]
+fn fixed_steps_track_on_the_block_batch_to_the_exact_hit() {
+    use kinspray::ode::StepControl;
+    use kinspray::particles::tracker::TrajectorySampling;
+    let (field, p, tau, walls, u, x_wall) = stokes_wall_case();
+    let starts: Vec<_> = (0..5).map(|i| start([0.0, 0.01 * i as f64], [0.0, 0.0])).collect();
+    let mut fixed = params(1.0, [-1.0, -1.0], [1.0, 1.0]);
+    fixed.integrator = AbmParams { control: StepControl::Fixed { h: 1e-5 }, ..AbmParams::default() };
+    fixed.trajectories = Some(TrajectorySampling { every: 2, interval: 3.3e-4 });
+    let r = track(&field, &walls, p, &starts, fixed).unwrap();
+    let adaptive = track(&field, &walls, p, &starts, params(1.0, [-1.0, -1.0], [1.0, 1.0])).unwrap();
+    assert_eq!(r.impacts.len(), 5);
+    for (hit, reference) in r.impacts.iter().zip(&adaptive.impacts) {
+        let t = hit.time;
+        let x_exact = u * (t - tau * (1.0 - (-t / tau).exp()));
+        let v_exact = u * (1.0 - (-t / tau).exp());
+        assert!((x_exact - x_wall).abs() < 1e-8, "x(t_hit) = {x_exact} vs {x_wall}");
+        assert!((hit.normal_velocity - v_exact).abs() < 1e-7 * v_exact, "{} vs {v_exact}", hit.normal_velocity);
+        assert!((hit.normal_velocity - reference.normal_velocity).abs() < 1e-7 * v_exact);
+    }
+    // Trajectories: samples every 3.3e-4 s (off the 1e-5 s grid) up to the hit.
+    assert_eq!(r.trajectories.len(), 3);
+    let tr = &r.trajectories[0];
+    let t_hit = r.impacts[0].time;
+    assert_eq!(tr.times.len(), 2 + (t_hit / 3.3e-4) as usize, "{:?}", tr.times);
+    for (k, &t) in tr.times.iter().enumerate().skip(1).take(tr.times.len() - 2) {
+        assert!((t - k as f64 * 3.3e-4).abs() < 1e-15);
+        let x_exact = u * (t - tau * (1.0 - (-t / tau).exp()));
+        assert!((tr.states[4 * k] - x_exact).abs() < 1e-9, "sample {k}: {} vs {x_exact}", tr.states[4 * k]);
+    }
 }

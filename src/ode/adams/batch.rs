@@ -62,10 +62,10 @@ struct One<'a, B> {
 /// A failed right-hand side of one system of a batch.
 #[derive(Debug, thiserror::Error)]
 #[error("system {system} at t = {time:e} s: {message}")]
-struct BatchRhsError {
-    system: usize,
-    time: f64,
-    message: String,
+pub(super) struct BatchRhsError {
+    pub(super) system: usize,
+    pub(super) time: f64,
+    pub(super) message: String,
 }
 
 impl<B: BatchSystem> OdeSystem for One<'_, B> {

@@ -78,7 +78,7 @@ impl Method {
         Ok(Self { p, milne: cam.abs() / (cab - cam).abs(), stability })
     }
 
-    fn corrections(&self) -> usize {
+    pub(crate) fn corrections(&self) -> usize {
         match self.p.mode {
             AbmMode::Explicit => 0,
             AbmMode::Pec | AbmMode::Pece => 1,
@@ -86,7 +86,7 @@ impl Method {
         }
     }
 
-    fn final_evaluation(&self) -> bool {
+    pub(crate) fn final_evaluation(&self) -> bool {
         !matches!(self.p.mode, AbmMode::Pec)
     }
 }
@@ -164,7 +164,7 @@ const GL3_X: [f64; 3] = [-0.774_596_669_241_483_4, 0.0, 0.774_596_669_241_483_4]
 const GL3_W: [f64; 3] = [5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0];
 
 /// `out[j] = ∫_lo^hi ℓ_j(s) ds` for the Lagrange basis on `nodes` (≤ 6 nodes).
-fn lagrange_integrals(nodes: &[f64], lo: f64, hi: f64, out: &mut [f64]) {
+pub(crate) fn lagrange_integrals(nodes: &[f64], lo: f64, hi: f64, out: &mut [f64]) {
     let (m, r) = (0.5 * (lo + hi), 0.5 * (hi - lo));
     for (j, o) in out.iter_mut().enumerate().take(nodes.len()) {
         let mut acc = 0.0;
@@ -424,6 +424,21 @@ impl<'a> View<'a> {
     }
 }
 
+/// The cubic Hermite interpolant at fraction `theta` of a step of length `h`
+/// from `(y0, f0)` to `(y1, f1)`, into `out`.
+pub(crate) fn hermite(theta: f64, h: f64, (y0, f0): (&[f64], &[f64]), (y1, f1): (&[f64], &[f64]), out: &mut [f64]) {
+    let th = theta;
+    let (h00, h10, h01, h11) = (
+        2.0 * th.powi(3) - 3.0 * th * th + 1.0,
+        th.powi(3) - 2.0 * th * th + th,
+        -2.0 * th.powi(3) + 3.0 * th * th,
+        th.powi(3) - th * th,
+    );
+    for (c, o) in out.iter_mut().enumerate() {
+        *o = h00 * y0[c] + h10 * h * f0[c] + h01 * y1[c] + h11 * h * f1[c];
+    }
+}
+
 /// Dense output at `t` within the last accepted step into `out`.
 pub(crate) fn dense_output(m: &Method, v: &DenseView<'_>, t: f64, out: &mut [f64]) {
     let n = v.y.len();
@@ -433,17 +448,7 @@ pub(crate) fn dense_output(m: &Method, v: &DenseView<'_>, t: f64, out: &mut [f64
     let k = m.p.order;
     if v.last_startup || (v.count as usize) < k + 1 {
         // Cubic Hermite on (y_prev, f_prev, y, f).
-        let (f0, f1) = (&v.hist_f[n..2 * n], &v.hist_f[..n]);
-        let th = theta;
-        let (h00, h10, h01, h11) = (
-            2.0 * th.powi(3) - 3.0 * th * th + 1.0,
-            th.powi(3) - 2.0 * th * th + th,
-            -2.0 * th.powi(3) + 3.0 * th * th,
-            th.powi(3) - th * th,
-        );
-        for c in 0..n {
-            out[c] = h00 * v.y_prev[c] + h10 * h * f0[c] + h01 * v.y[c] + h11 * h * f1[c];
-        }
+        hermite(theta, h, (v.y_prev, &v.hist_f[n..2 * n]), (v.y, &v.hist_f[..n]), out);
     } else {
         // Integral of the corrector polynomial through t_{n+1}, t_n, ..., t_{n-k+2}.
         let mut nodes = [0.0; HIST];

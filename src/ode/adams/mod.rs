@@ -34,7 +34,10 @@
 //! solvers II*, Appl. Numer. Math. 1 (1985) 51–66.
 
 mod batch;
+mod block_kernels;
 mod coefficients;
+mod fixed_batch;
+mod fixed_block_step;
 mod method;
 mod params;
 mod single;
@@ -43,6 +46,9 @@ pub use batch::{AdamsBatch, BatchOutcome, BatchSystem};
 pub(crate) use coefficients::to_f64;
 pub use coefficients::{
     Rational, adams_bashforth, adams_bashforth_error_constant, adams_moulton, adams_moulton_error_constant,
+};
+pub use fixed_batch::{
+    AdamsFixedBatch, BlockSystem, DEFAULT_BLOCK_SIZE, EACH_SYSTEM_MAX_DIM, EachSystem, LaneFailures,
 };
 pub use params::{AbmMode, AbmOutcome, AbmParams, AbmStats, MAX_ORDER, StepControl, StiffnessPolicy};
 pub use single::AdamsBashforthMoulton;

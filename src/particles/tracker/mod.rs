@@ -15,7 +15,11 @@
 //! does not pay for it); it drives the particle towards the static gas
 //! temperature (the recovery temperature of a fast particle is not modelled).
 //!
-//! Every particle is one system of an [`AdamsBatch`], so runs are
+//! Every particle is one system of an [`AdamsBatch`](crate::ode::AdamsBatch)
+//! (adaptive steps) or, with [`StepControl::Fixed`](crate::ode::StepControl::Fixed)
+//! steps, of an [`AdamsFixedBatch`](crate::ode::AdamsFixedBatch) (constant
+//! weights on one time grid, a block of particles at a time; fixed steps
+//! ignore [`TrackerParams::max_travel`], as they always did), so runs are
 //! parallel and bitwise independent of the thread count. Walls are tagged
 //! [`Surface`]s (segments in 2-D, planes and polygons in 3-D); a crossing of a
 //! surface from either side, located by the integrator's event search, is an
@@ -29,6 +33,7 @@
 //! the surface wins over the domain box, the box over the field edge (a
 //! nozzle wall that is also the edge of the field is a wall impact).
 
+mod batch;
 mod injection;
 mod statistics;
 mod surfaces;
@@ -46,7 +51,8 @@ use super::drag::{
 use super::flow_field::FlowField;
 use super::heat::{CarlsonHoglund, HeatTransferLaw, RanzMarshall};
 use crate::gas::mean_free_path;
-use crate::ode::{AbmParams, AbmStats, AdamsBatch, BatchOutcome, BatchSystem, OdeError};
+use crate::ode::{AbmParams, AbmStats, BatchOutcome, BatchSystem, OdeError};
+use batch::Batch;
 use serde::{Deserialize, Serialize};
 
 /// The drag law of a run.
@@ -531,12 +537,12 @@ pub fn track<const D: usize, F: FlowField<D>, S: Surface<D>>(
     let sys = System { field, surfaces, particle, p: params };
     let n = sys.dim();
     let m = starts.len();
-    let mut batch = AdamsBatch::new(n, params.integrator, vec![0.0; m], flat(starts, thermal))?;
+    let mut batch = Batch::new(n, params.integrator, m, flat(starts, thermal))?;
     let stats = batch.integrate(&sys, params.t_max)?;
     let mut outcomes = Vec::with_capacity(m);
     let mut impacts = Vec::new();
-    for (i, o) in batch.outcome.iter().enumerate() {
-        let y = &batch.y[n * i..n * (i + 1)];
+    for (i, o) in batch.outcome().iter().enumerate() {
+        let y = &batch.y()[n * i..n * (i + 1)];
         outcomes.push(match o {
             BatchOutcome::Event { index, t } if *index < surfaces.len() => {
                 impacts.push(impact(&surfaces[*index], i, *index, *t, y, particle.diameter, thermal));
@@ -602,7 +608,7 @@ fn sample<const D: usize, F: FlowField<D>, S: Surface<D>>(
     let mut out: Vec<Trajectory> = (0..picked.len())
         .map(|j| Trajectory { particle: j * s.every, times: vec![0.0], states: y0[n * j..n * (j + 1)].to_vec() })
         .collect();
-    let mut batch = AdamsBatch::new(n, sys.p.integrator, vec![0.0; picked.len()], y0)?;
+    let mut batch = Batch::new(n, sys.p.integrator, picked.len(), y0)?;
     let mut t = 0.0;
     let mut active = vec![true; picked.len()];
     while t < sys.p.t_max && active.iter().any(|a| *a) {
@@ -612,9 +618,9 @@ fn sample<const D: usize, F: FlowField<D>, S: Surface<D>>(
             if !active[j] {
                 continue;
             }
-            tr.times.push(batch.t[j]);
-            tr.states.extend_from_slice(&batch.y[n * j..n * (j + 1)]);
-            active[j] = matches!(batch.outcome[j], BatchOutcome::Reached) && batch.t[j] < sys.p.t_max;
+            tr.times.push(batch.t()[j]);
+            tr.states.extend_from_slice(&batch.y()[n * j..n * (j + 1)]);
+            active[j] = matches!(batch.outcome()[j], BatchOutcome::Reached) && batch.t()[j] < sys.p.t_max;
         }
     }
     Ok(out)
