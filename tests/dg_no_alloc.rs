@@ -283,9 +283,10 @@ where
 }
 
 /// The fixed-step Adams batch allocates per call (one scratch set per rayon
-/// split: about 65 allocations on one thread, 180-210 on two), never per step
+/// split: about 65 allocations on one thread, 180-230 on two), never per step
 /// or per block: 2 000 steps allocate no more than twice what 10 steps do
-/// (rayon's splits vary) and far fewer than one allocation per step.
+/// (rayon's splits vary) and far fewer than one allocation per step, and
+/// 1250 blocks far fewer than one per block.
 #[test]
 fn fixed_step_adams_batch_allocates_per_call_not_per_step() {
     let _one = lock();
@@ -311,8 +312,8 @@ fn fixed_step_adams_batch_allocates_per_call_not_per_step() {
             .build()
             .unwrap();
         let mut calls = vec![];
-        for steps in [10u32, 2000] {
-            let mut b = AdamsFixedBatch::new(2, p, 0.0, y0.clone()).unwrap();
+        for (steps, lanes) in [(10u32, 128), (2000, 128), (10, 4)] {
+            let mut b = AdamsFixedBatch::new(2, p, 0.0, y0.clone()).unwrap().with_block_size(lanes).unwrap();
             pool.install(|| b.integrate(&Relax, 1e-6).unwrap()); // warm-up: start-up, pool threads
             let n = count(Parallelism::Rayon, || {
                 pool.install(|| b.integrate(&Relax, 1e-6 * f64::from(steps)).unwrap());
@@ -325,5 +326,7 @@ fn fixed_step_adams_batch_allocates_per_call_not_per_step() {
             calls[0],
             calls[1]
         );
+        // 1250 blocks of 4 systems: far fewer allocations than blocks.
+        assert!(calls[2] < 400, "{par:?}: 1250 blocks allocated {} times", calls[2]);
     }
 }

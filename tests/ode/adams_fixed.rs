@@ -65,8 +65,8 @@ fn observed_order(steps: &[usize], errs: &[f64]) -> f64 {
 
 /// Every order 1–5 in PECE, and orders 2 and 4 in PEC, P(EC)^2 E and
 /// Adams–Bashforth alone, have their theoretical order $k$ within 0.2 on
-/// three resolutions (80–320 steps; the end time on the grid, then off it;
-/// errors within 3 % of the variable-coefficient batch's). Order 5 is
+/// three resolutions (80–320 steps; the end time on the grid, then off it).
+/// Order 5 is
 /// fitted on 160–640 steps: its error still falls as 4.7 between 80 and 160
 /// steps (the start-up's fourth-order Runge–Kutta steps have local error
 /// $O(h^5)$ with a large $h^6$ term; the variable-step batch with its
@@ -139,7 +139,7 @@ fn the_per_system_adapter_gives_the_block_results() {
     let sb = b.integrate(&EachSystem::new(&HarmonicEach).unwrap(), 1.234).unwrap();
     assert!(a.y().iter().zip(b.y()).all(|(x, y)| x.to_bits() == y.to_bits()));
     assert_eq!(sa, sb);
-    // 123 grid steps (3 start-up), one off-grid step of 0.4 h: 2 N + 3 (k - 1) + 1 + 2 evaluations.
+    // 123 grid steps (3 start-up), one off-grid step of 0.4 h: 1 + 2 N + 2 (k - 1) + 2 evaluations.
     assert_eq!(sa.steps, 300 * 124);
     assert_eq!(sa.startup_steps, 300 * 3);
     assert_eq!(sa.rhs_evaluations, 300 * (1 + 3 * 4 + 120 * 2 + 2));
@@ -180,6 +180,36 @@ proptest! {
         let t_end = if off { 1.0 + 0.0037 } else { 1.0 };
         let reference = run_split(128, 1, &[], t_end);
         let split = run_split(block, threads, &[a, b], t_end);
+        prop_assert_eq!(bits(&reference.0), bits(&split.0));
+        prop_assert_eq!(bits(&reference.1), bits(&split.1));
+        prop_assert_eq!(reference.2, split.2);
+    }
+}
+
+fn run_falling(block: usize, splits: &[f64], t_end: f64) -> (Vec<f64>, Vec<f64>, Vec<BatchOutcome>) {
+    // Drop times 0.0045 s to 0.45 s: hits during start-up, on the grid and in end steps.
+    let y0: Vec<f64> = (0..23).flat_map(|i| [1e-4 + 0.045 * i as f64, 0.0]).collect();
+    let mut b =
+        AdamsFixedBatch::new(2, params(4, AbmMode::Pece, 0.01), 0.0, y0).unwrap().with_block_size(block).unwrap();
+    for &t in splits {
+        b.integrate(&Falling, t).unwrap();
+    }
+    b.integrate(&Falling, t_end).unwrap();
+    (b.t().to_vec(), b.y().to_vec(), b.outcome().to_vec())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+    /// With events, splits anywhere (during start-up too) stop every system
+    /// bitwise where one call stops it.
+    #[test]
+    fn events_do_not_depend_on_blocks_or_splits(
+        block in 1usize..30,
+        a in 0.0f64..0.05,
+        b in 0.05f64..0.5,
+    ) {
+        let reference = run_falling(128, &[], 0.5);
+        let split = run_falling(block, &[a, b], 0.5);
         prop_assert_eq!(bits(&reference.0), bits(&split.0));
         prop_assert_eq!(bits(&reference.1), bits(&split.1));
         prop_assert_eq!(reference.2, split.2);
@@ -277,6 +307,8 @@ fn a_failure_stops_that_system_alone() {
             5 => {
                 let BatchOutcome::Failed(msg) = &bad.outcome()[5] else { panic!("{:?}", bad.outcome()[5]) };
                 assert!(msg.contains("system 5") && msg.contains("non-finite"), "{msg}");
+                let t = bad.t()[5];
+                assert!(t > 0.69 && t <= 0.7 + 1e-12, "{t}");
                 assert!(bad.y()[10..12].iter().all(|v| v.is_finite()));
             }
             _ => {
@@ -370,6 +402,12 @@ fn bad_input_is_an_error_naming_the_parameter() {
         }
     }
     assert!(matches!(EachSystem::new(&Wide), Err(OdeError::InvalidParameter { field: "dim", .. })));
+    // The step budget: the running systems fail where it ran out, with its message.
     let mut few = AdamsFixedBatch::new(2, AbmParams { max_steps: 10, ..p }, 0.0, harmonic_start(2)).unwrap();
-    assert!(matches!(few.integrate(&Harmonic, 1.0), Err(OdeError::TooManySteps { .. })));
+    few.integrate(&Harmonic, 1.0).unwrap();
+    for i in 0..2 {
+        let BatchOutcome::Failed(msg) = &few.outcome()[i] else { panic!("{:?}", few.outcome()[i]) };
+        assert!(msg.contains(&format!("system {i}")) && msg.contains("10 steps"), "{msg}");
+        assert!((few.t()[i] - 0.1).abs() < 1e-15);
+    }
 }

@@ -103,29 +103,55 @@ pub(crate) struct LaneStep {
     pub f: Vec<f64>,
     pub k: usize,
     /// Whether the corrector polynomial applies (else cubic Hermite on the
-    /// end values: after start-up and partial steps).
+    /// end values: after start-up steps).
     pub polynomial: bool,
+    /// Adams–Bashforth alone: the predictor's polynomial through
+    /// $f_n, \dots, f_{n-k+1}$ (rows of `f`), which ends at the new state.
+    pub explicit: bool,
 }
 
 impl LaneStep {
     pub fn new(n: usize) -> Self {
-        Self { y0: vec![0.0; n], y1: vec![0.0; n], f: vec![0.0; MAX_ORDER * n], k: 1, polynomial: false }
+        Self {
+            y0: vec![0.0; n],
+            y1: vec![0.0; n],
+            f: vec![0.0; MAX_ORDER * n],
+            k: 1,
+            polynomial: false,
+            explicit: false,
+        }
     }
 
     /// Gathers lane `j` of a block of `len` lanes.
     #[allow(clippy::too_many_arguments)]
-    pub fn gather(&mut self, j: usize, len: usize, y0: &[f64], y1: &[f64], f_new: &[f64], ring: Ring<'_>, poly: bool) {
+    pub fn gather(
+        &mut self,
+        j: usize,
+        len: usize,
+        y0: &[f64],
+        y1: &[f64],
+        f_new: &[f64],
+        ring: Ring<'_>,
+        poly: bool,
+        explicit: bool,
+    ) {
         let n = self.y0.len();
         for c in 0..n {
             self.y0[c] = y0[c * len + j];
             self.y1[c] = y1[c * len + j];
-            self.f[c] = f_new[c * len + j];
         }
         self.k = ring.k;
         self.polynomial = poly;
+        self.explicit = poly && explicit;
+        // Rows: f_{n+1}, f_n, ... (corrector), f_n, f_{n-1}, ... (predictor of
+        // Adams-Bashforth alone), or f_{n+1}, f_n (Hermite).
         let rows = if poly { ring.k } else { 2 };
-        for r in 1..rows {
-            let f = ring.back(r - 1);
+        for r in 0..rows {
+            let f = match (self.explicit, r) {
+                (true, _) => ring.back(r),
+                (false, 0) => f_new,
+                (false, _) => ring.back(r - 1),
+            };
             for c in 0..n {
                 self.f[r * n + c] = f[c * len + j];
             }
@@ -141,8 +167,9 @@ impl LaneStep {
         if self.polynomial {
             let mut nodes = [0.0; MAX_ORDER];
             let mut w = [0.0; MAX_ORDER];
+            let first = if self.explicit { 0.0 } else { 1.0 };
             for (r, x) in nodes.iter_mut().enumerate().take(self.k) {
-                *x = 1.0 - r as f64;
+                *x = first - r as f64;
             }
             super::method::lagrange_integrals(&nodes[..self.k], 0.0, theta, &mut w);
             for c in 0..n {

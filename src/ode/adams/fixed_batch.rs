@@ -18,26 +18,30 @@
 //! in cache, so the run is bound by arithmetic, not by memory bandwidth.
 //!
 //! **Start-up**: the first $k - 1$ steps are classical fourth-order
-//! Runge–Kutta steps of the same $h$ (four evaluations each, plus $f$ at the
+//! Runge–Kutta steps of the same $h$ (three new stages each, plus $f$ at the
 //! new point for the history); their local error $O(h^5)$ keeps the global
-//! order $k \le 5$ of the Adams steps. A run of $N$ steps costs
-//! $2N + 3(k-1)$ evaluations in PECE.
+//! order $k \le 5$ of the Adams steps. A PECE run of $N$ grid steps costs
+//! $1 + 2N + 2(k-1)$ evaluations (plus 2 for an end step off the grid, 4
+//! during start-up).
 //!
 //! **End times off the grid**: the state lives on the grid
 //! $t_0 + n h$. [`AdamsFixedBatch::integrate`] advances it to the last grid
-//! point at or before `t_end` and, if `t_end` lies between grid points,
-//! reports the state there from one extra step of length $\theta h$
-//! ($0 < \theta < 1$; Adams weights integrated over $[0, \theta]$, or a
-//! Runge–Kutta step during start-up) that is *not* kept: the next call
-//! continues on the grid. A run split into calls at any times therefore ends
-//! on a grid point bitwise where one call would.
+//! point at or before `t_end` and, if `t_end` lies between grid points at
+//! $t_n + \theta h$, takes the next grid step without keeping it and reports
+//! its dense output at $\theta$ (the Adams step's interpolating polynomial,
+//! order $k$; cubic Hermite during start-up); events count up to $\theta$.
+//! The next call continues on the grid and takes that step again, so a run
+//! split into calls at any times stops and ends bitwise where one call would
+//! (the right-hand side is evaluated up to one step past `t_end`).
 //!
 //! **Per system**: events (located as in [`AdamsBatch`](super::AdamsBatch),
-//! from the corrector's interpolating polynomial, after start-up and off-grid
-//! steps from cubic Hermite interpolation), failures (a failed right-hand
-//! side, a non-finite state, and with [`StiffnessPolicy::Fail`] a
-//! stability-limited step) stop that system alone, at its last good state; it
-//! is then left out of everything but the block's arithmetic. Since no value
+//! from the corrector's interpolating polynomial, after start-up steps from
+//! cubic Hermite interpolation), failures (a failed right-hand
+//! side, a non-finite state, the step budget, and with
+//! [`StiffnessPolicy::Fail`](super::StiffnessPolicy::Fail) a stability-limited step) stop that system
+//! alone, at its last good state. Its lane stays in the block's arithmetic
+//! (its history zeroed, so its values stay at that state): a
+//! [`BlockSystem`] still sees it, and [`LaneFailures::is_active`] tells. Since no value
 //! crosses systems and the arithmetic of a lane does not depend on its block,
 //! results are bitwise independent of the block size and of the thread count.
 //!
@@ -61,6 +65,8 @@ pub trait BlockSystem: Sync {
     /// `len = y.len() / dim()`: `y[c * len + j]` is component `c` of system
     /// `first + j`, and so is `dy`. A system whose right-hand side fails is
     /// reported through `failures` (the others in the block are still wanted).
+    /// Lanes of stopped systems are included, with finite values near their
+    /// last state that are never used ([`LaneFailures::is_active`] tells).
     fn rhs(&self, first: usize, t: f64, y: &[f64], dy: &mut [f64], failures: &mut LaneFailures<'_>);
     /// Number of event functions per system (0 by default).
     fn n_events(&self) -> usize {
@@ -168,9 +174,10 @@ impl<B: BatchSystem> BlockSystem for EachSystem<'_, B> {
     }
 }
 
-/// Systems per block unless set ([`AdamsFixedBatch::with_block_size`]): 128
-/// systems of a few components keep a block's state, history and scratch
-/// within a 32 KiB level-1 cache for $k \le 4$.
+/// Systems per block unless set ([`AdamsFixedBatch::with_block_size`]): a
+/// block holds 13 rows of 128 values per component (state, 4 history rows
+/// for ABM4, 8 scratch rows), 26 KiB for 2 components, within a 32 KiB
+/// level-1 cache; the measured speed is flat from 64 to 512 (`docs/performance.md`).
 pub const DEFAULT_BLOCK_SIZE: usize = 128;
 
 /// A batch of independent systems integrated on one grid of equal steps with
@@ -274,7 +281,8 @@ impl AdamsFixedBatch {
                 reason: "the block size is set before the first integration".into(),
             });
         }
-        self.lanes = lanes;
+        // More lanes than systems would only allocate scratch that is never used.
+        self.lanes = lanes.min(self.m.max(1));
         self.transpose_in();
         Ok(self)
     }
@@ -327,7 +335,9 @@ impl AdamsFixedBatch {
     ///
     /// Errors (and nothing integrated): `sys` of another size or with
     /// another number of events than before, `t_end` not finite or before
-    /// the batch's last end time, more grid steps than `max_steps`.
+    /// the batch's last end time. With more grid steps to `t_end` than
+    /// `max_steps`, the call takes `max_steps` steps and the systems still
+    /// running fail there with the step budget's message.
     pub fn integrate<S: BlockSystem>(&mut self, sys: &S, t_end: f64) -> Result<AbmStats, OdeError> {
         crate::ode::check_size(self.n, sys.dim())?;
         let ne = sys.n_events();
@@ -347,20 +357,19 @@ impl AdamsFixedBatch {
         }
         // Grid steps and the off-grid fraction from t0, so that they do not
         // depend on how a run was split into calls.
-        let t_grid = self.grid_time(self.steps);
         let r = ((t_end - self.t0) / self.h).max(0.0);
-        let total = (r + 1e-9).floor().max(self.steps as f64);
-        let theta = if r - total < 1e-9 { 0.0 } else { r - total };
-        let full = total - self.steps as f64;
-        if full > self.method.p.max_steps as f64 {
-            return Err(OdeError::TooManySteps { time: t_grid, steps: self.method.p.max_steps });
-        }
+        // On the grid within 1e-9 of a step, or the round-off of r if larger.
+        let snap = 1e-9f64.max(8.0 * f64::EPSILON * r);
+        let total = (r + snap).floor().max(self.steps as f64);
+        let theta = if r - total < snap { 0.0 } else { r - total };
+        let full = (total - self.steps as f64) as u64;
+        let budget = self.method.p.max_steps;
         if self.n_events.is_none() {
             self.n_events = Some(ne);
             self.g_old = vec![0.0; self.m * ne];
         }
         let k = self.method.p.order;
-        let call = Call::new(self, ne, full as u64, theta, t_end);
+        let call = Call::new(self, ne, full.min(budget), full > budget, theta, t_end);
         let (n, b) = (self.n, self.lanes);
         let gw = (ne * b).max(1);
         let mut g_dummy;
@@ -402,9 +411,5 @@ impl AdamsFixedBatch {
         self.steps += call.full;
         self.last_end = t_end;
         Ok(stats)
-    }
-
-    fn grid_time(&self, step: u64) -> f64 {
-        self.t0 + step as f64 * self.h
     }
 }

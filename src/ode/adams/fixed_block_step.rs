@@ -49,6 +49,7 @@ pub(super) struct Scratch {
     stages: [Vec<f64>; 3],
     acc: [Vec<f64>; 2],
     failures: Vec<(usize, f64, String)>,
+    was_active: Vec<bool>,
     lane: LaneStep,
     dense: Vec<f64>,
     g_new: Vec<f64>,
@@ -68,6 +69,7 @@ impl Scratch {
             stages: [v(), v(), v()],
             acc: [vec![0.0; lanes], vec![0.0; lanes]],
             failures: Vec::new(),
+            was_active: vec![false; lanes],
             lane: LaneStep::new(n),
             dense: vec![0.0; n],
             g_new: vec![0.0; ne],
@@ -88,6 +90,8 @@ pub(super) struct Call {
     /// Grid steps before the call.
     s0: u64,
     pub(super) full: u64,
+    /// Whether `full` was cut to the step budget (the running systems then fail).
+    over_budget: bool,
     theta: f64,
     t_end: f64,
     head: usize,
@@ -95,9 +99,11 @@ pub(super) struct Call {
     /// `h β_j`, `h α_j` of the grid steps.
     hb: [f64; MAX_ORDER],
     ha: [f64; MAX_ORDER],
-    /// The same for the off-grid step of `θ h`.
-    hb_part: [f64; MAX_ORDER],
-    ha_part: [f64; MAX_ORDER],
+    /// Dense output at `θ` of a grid step, `y_n + Σ_r w_r F_r` with the
+    /// rows of [`LaneStep`] (h-scaled weights of the polynomial).
+    dense_w: [f64; MAX_ORDER],
+    /// Cubic Hermite coefficients at `θ` (h00, h10, h01, h11).
+    hermite: [f64; 4],
 }
 
 /// How a step is taken.
@@ -107,12 +113,10 @@ enum Kind {
     RungeKutta,
     /// Adams on the grid.
     Grid,
-    /// Adams over `θ h`, not kept.
-    Partial,
 }
 
 impl Call {
-    pub(super) fn new(b: &AdamsFixedBatch, ne: usize, full: u64, theta: f64, t_end: f64) -> Self {
+    pub(super) fn new(b: &AdamsFixedBatch, ne: usize, full: u64, over_budget: bool, theta: f64, t_end: f64) -> Self {
         let k = b.method.p.order;
         let (mut hb, mut ha) = ([0.0; MAX_ORDER], [0.0; MAX_ORDER]);
         for (j, w) in adams_bashforth(k).into_iter().enumerate() {
@@ -121,23 +125,23 @@ impl Call {
         for (j, w) in adams_moulton(k).into_iter().enumerate() {
             ha[j] = b.h * to_f64(w);
         }
-        // Off the grid: the weights integrated over [0, θ] (in units of h).
-        let (mut hb_part, mut ha_part) = ([0.0; MAX_ORDER], [0.0; MAX_ORDER]);
+        // Off the grid: the dense output of the step that overshoots t_end, at θ.
+        let mut dense_w = [0.0; MAX_ORDER];
         if theta > 0.0 {
-            let mut nodes = [0.0; MAX_ORDER];
-            for (j, x) in nodes.iter_mut().enumerate().take(k) {
-                *x = -(j as f64);
-            }
-            lagrange_integrals(&nodes[..k], 0.0, theta, &mut hb_part);
-            nodes[0] = theta;
-            for (j, x) in nodes.iter_mut().enumerate().take(k).skip(1) {
-                *x = 1.0 - j as f64;
-            }
-            lagrange_integrals(&nodes[..k], 0.0, theta, &mut ha_part);
-            for w in hb_part.iter_mut().chain(ha_part.iter_mut()) {
+            let first = if b.method.corrections() == 0 { 0.0 } else { 1.0 };
+            let nodes: [f64; MAX_ORDER] = std::array::from_fn(|r| first - r as f64);
+            lagrange_integrals(&nodes[..k], 0.0, theta, &mut dense_w);
+            for w in &mut dense_w {
                 *w *= b.h;
             }
         }
+        let th = theta;
+        let hermite = [
+            2.0 * th.powi(3) - 3.0 * th * th + 1.0,
+            th.powi(3) - 2.0 * th * th + th,
+            -2.0 * th.powi(3) + 3.0 * th * th,
+            th.powi(3) - th * th,
+        ];
         Self {
             method: b.method,
             n: b.n,
@@ -147,14 +151,15 @@ impl Call {
             t0: b.t0,
             s0: b.steps,
             full,
+            over_budget,
             theta,
             t_end,
             head: b.head,
             filled: b.filled,
             hb,
             ha,
-            hb_part,
-            ha_part,
+            dense_w,
+            hermite,
         }
     }
 
@@ -191,9 +196,9 @@ impl Call {
             let step = self.s0 + s;
             let t = self.grid_time(step);
             let kind = if filled < k { Kind::RungeKutta } else { Kind::Grid };
-            self.step(sys, b, ws, stats, t, self.h, kind, head);
-            // Keep the step: y for running lanes, f for all (a stopped lane's
-            // history is never read again).
+            ws.was_active[..len].copy_from_slice(b.active);
+            self.step(sys, b, ws, stats, t, self.h, kind, head, true);
+            // Keep the step: y for running lanes, f for all.
             let new = (head + 1) % k;
             b.hist[new * row..(new + 1) * row].copy_from_slice(&ws.f_new[..row]);
             if b.active.iter().all(|&a| a) {
@@ -206,19 +211,46 @@ impl Call {
                         }
                     }
                 }
+                // A lane stopped in this step: its history rows to zero, so that
+                // the block's arithmetic keeps it at its frozen state (finite,
+                // whatever stopped it) and never reads a NaN it produced.
+                for j in (0..len).filter(|&j| ws.was_active[j] && !b.active[j]) {
+                    for slot in 0..k {
+                        for c in 0..n {
+                            b.hist[slot * row + c * len + j] = 0.0;
+                        }
+                    }
+                }
             }
             head = new;
             filled = (filled + 1).min(k);
         }
         let t_last = self.grid_time(self.s0 + self.full);
+        if self.over_budget {
+            // The step budget ran out before t_end: the running systems fail there.
+            for j in 0..len {
+                if b.active[j] {
+                    let e = OdeError::TooManySteps { time: t_last, steps: self.full };
+                    let message = format!("system {}: {e}", b.first + j);
+                    let y = &*b.y;
+                    let state: Vec<f64> = (0..n).map(|c| y[c * len + j]).collect();
+                    b.stop(n, j, t_last, |c| state[c], BatchOutcome::Failed(message));
+                }
+            }
+            return;
+        }
         if self.theta > 0.0 && b.active.iter().any(|&a| a) {
-            let kind = if filled < k { Kind::RungeKutta } else { Kind::Partial };
-            self.step(sys, b, ws, stats, t_last, self.theta * self.h, kind, head);
+            // Between grid points: the next grid step, not kept, and its dense
+            // output at θ (so a split run stops and ends bitwise where one
+            // call would: the same step, the same interpolant).
+            let kind = if filled < k { Kind::RungeKutta } else { Kind::Grid };
+            self.step(sys, b, ws, stats, t_last, self.h, kind, head, false);
+            self.dense_at_theta(b, ws, kind, head);
             for j in 0..len {
                 if b.active[j] {
                     b.t_pub[j] = self.t_end;
                     for c in 0..n {
-                        b.y_pub[j * n + c] = ws.yc[c * len + j];
+                        b.y_pub[j * n + c] = ws.yp[c * len + j];
                     }
                 }
             }
@@ -241,6 +273,9 @@ impl Call {
 
     /// One step of length `dt` from `(t, y)`: the new state into `ws.yc`, its
     /// $f$ into `ws.f_new`; running lanes that fail, or hit an event, stop.
+    /// `kept`: the step is kept (the events' values and the stiffness guard
+    /// move on), not the step past an end time between grid points, whose
+    /// events count only up to that end.
     #[allow(clippy::too_many_arguments)]
     fn step<S: BlockSystem>(
         &self,
@@ -252,6 +287,7 @@ impl Call {
         dt: f64,
         kind: Kind,
         head: usize,
+        kept: bool,
     ) {
         let (n, len, k) = (self.n, b.len, self.k);
         let row = n * len;
@@ -284,8 +320,8 @@ impl Call {
                 eval(t1, yc, f_new);
                 evaluations += 4;
             }
-            Kind::Grid | Kind::Partial => {
-                let (hb, ha) = if kind == Kind::Grid { (&self.hb, &self.ha) } else { (&self.hb_part, &self.ha_part) };
+            Kind::Grid => {
+                let (hb, ha) = (&self.hb, &self.ha);
                 predict(yp, b.y, ring, &hb[..k]);
                 let corrections = self.method.corrections();
                 if corrections == 0 {
@@ -315,6 +351,7 @@ impl Call {
         self.fail_lanes(b, ws, t);
         self.check_finite(b, ws, t1, t);
         if kind == Kind::Grid
+            && kept
             && self.method.p.stiffness != StiffnessPolicy::Ignore
             && self.method.final_evaluation()
             && self.method.corrections() > 0
@@ -323,7 +360,39 @@ impl Call {
         }
         if self.ne > 0 {
             let poly = kind == Kind::Grid;
-            self.events(sys, b, ws, t, dt, head, poly, kind != Kind::Partial);
+            let limit = if kept { 1.0 } else { self.theta };
+            self.events(sys, b, ws, t, dt, head, poly, limit);
+        }
+    }
+
+    /// The state at `t_n + θh` of the step just taken into `ws.yp` (every
+    /// lane): the Adams step's interpolating polynomial (as [`LaneStep`]), or
+    /// cubic Hermite after a start-up step.
+    fn dense_at_theta(&self, b: &Block<'_>, ws: &mut Scratch, kind: Kind, head: usize) {
+        let (n, len, k) = (self.n, b.len, self.k);
+        let row = n * len;
+        let ring = Ring { hist: b.hist, head, k, row };
+        let (out, y1, f_new) = (&mut ws.yp[..row], &ws.yc[..row], &ws.f_new[..row]);
+        match kind {
+            Kind::Grid => {
+                let explicit = self.method.corrections() == 0;
+                let mut terms: [(f64, &[f64]); MAX_ORDER] = [(0.0, &[]); MAX_ORDER];
+                for (r, t) in terms.iter_mut().enumerate().take(k) {
+                    let f = match (explicit, r) {
+                        (true, _) => ring.back(r),
+                        (false, 0) => f_new,
+                        (false, _) => ring.back(r - 1),
+                    };
+                    *t = (self.dense_w[r], f);
+                }
+                combine(out, b.y, &terms[..k]);
+            }
+            Kind::RungeKutta => {
+                // h00 y0 + h01 y1 + h (h10 f0 + h11 f1), with h00 = 1 - h01.
+                let [_, h10, h01, h11] = self.hermite;
+                let h = self.h;
+                combine(out, b.y, &[(h01, y1), (-h01, &*b.y), (h * h10, ring.back(0)), (h * h11, f_new)]);
+            }
         }
     }
 
@@ -404,8 +473,9 @@ impl Call {
         }
     }
 
-    /// Events of the running lanes over the step; `keep`: the step is kept
-    /// (the events' values move on).
+    /// Events of the running lanes over the step; a crossing stops a lane if
+    /// it lies at most `limit` (1: a kept step) into the step, and the
+    /// events' values move on after a kept step.
     #[allow(clippy::too_many_arguments)]
     fn events<S: BlockSystem>(
         &self,
@@ -416,7 +486,7 @@ impl Call {
         dt: f64,
         head: usize,
         poly: bool,
-        keep: bool,
+        limit: f64,
     ) {
         let (n, len, ne) = (self.n, b.len, self.ne);
         let t1 = t + dt;
@@ -438,7 +508,8 @@ impl Call {
                 }
                 if !gathered {
                     let ring = Ring { hist: b.hist, head, k: self.k, row: n * len };
-                    ws.lane.gather(j, len, b.y, &ws.yc, &ws.f_new, ring, poly);
+                    let explicit = self.method.corrections() == 0;
+                    ws.lane.gather(j, len, b.y, &ws.yc, &ws.f_new, ring, poly, explicit);
                     gathered = true;
                 }
                 let (lane, dense, g) = (&ws.lane, &mut ws.dense, &mut ws.g_tmp);
@@ -460,14 +531,14 @@ impl Call {
             // The earliest crossing; those within twice the tolerance of it are
             // simultaneous, and the lowest index wins (as in AdamsBatch).
             let earliest = ws.theta.iter().fold(f64::INFINITY, |a, &x| a.min(x));
-            if earliest.is_finite() {
+            if earliest <= limit {
                 let e = ws.theta.iter().position(|&th| th <= earliest + 2.0 * tol).unwrap_or(0);
                 let theta = ws.theta[e];
                 let te = t + theta * dt;
                 ws.lane.at(theta, dt, &mut ws.dense);
                 let dense = &ws.dense;
                 b.stop(n, j, te, |c| dense[c], BatchOutcome::Event { index: e, t: te });
-            } else if keep {
+            } else if limit >= 1.0 {
                 g_old.copy_from_slice(&ws.g_new);
             }
         }
