@@ -5,13 +5,19 @@
 //! (HLLC, and Rusanov as in Trixi.jl's benchmarks) and split form (Ranocha
 //! volume flux, HLLC surface), one thread and all threads.
 //!
-//! `cargo bench --bench euler` (add `-- flux`, `-- rhs_2d` or `-- rhs_3d` to filter).
+//! Inside time steps (`rk_step_2d`, issue #12): N = 3 on 64² (65 536 nodes),
+//! weak form with Rusanov, the bare right-hand side against one classical
+//! RK4 step (4 right-hand sides) and one Carpenter–Kennedy step (5), so the
+//! throughput of each row is nodes × right-hand sides per second.
+//!
+//! `cargo bench --bench euler` (add `-- flux`, `-- rhs_2d`, `-- rhs_3d` or `-- rk_step` to filter).
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use kinspray::dg::{BoundaryConditions, Dg, DgParams, FluxDifferencing, Parallelism, VolumeIntegral, WeakForm};
 use kinspray::equations::{ConservationLaw, Euler, Primitive, WaveSpeedEstimate};
 use kinspray::gas::IdealGas;
 use kinspray::mesh::{CartesianMesh, UnstructuredMesh};
+use kinspray::ode::{ButcherTableau, ExplicitRungeKutta, LowStorageRk, OdeSystem};
 use kinspray::riemann::{
     Central, ExactGodunov, Hll, Hllc, Hlle, LocalLaxFriedrichs, NumericalFlux, Ranocha, Roe, Rusanov, VolumeFlux,
 };
@@ -125,6 +131,46 @@ where
     g.finish();
 }
 
+/// The right-hand side inside Runge–Kutta steps against the bare one (issue #12, item 2).
+fn rk_step(c: &mut Criterion) {
+    let mut g = c.benchmark_group("rk_step_2d");
+    g.sample_size(10).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(3));
+    let mesh = CartesianMesh::<2>::cube(-1.0, 1.0, 64, true).build().expect("mesh");
+    let law = Euler::<2>::new(IdealGas::AIR);
+    for (label, par, threads) in [("1 thread", Parallelism::Serial, 1), ("2 threads", Parallelism::Rayon, 2)] {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool");
+        let params = DgParams { degree: 3, parallelism: par };
+        let mut dg: Dg<2, 4, Euler<2>, Rusanov, WeakForm> =
+            Dg::new(&mesh, law, Rusanov, WeakForm, BoundaryConditions::new(), params).expect("dg");
+        let u = dg.project(|x| {
+            law.conservative(&Primitive {
+                density: 1.2 + 0.1 * x[0].sin(),
+                velocity: [100.0 * (x[0] + 0.3).cos(), 100.0 * (x[1] + 0.3).cos()],
+                pressure: 1e5 * (1.0 + 0.1 * x[1].cos()),
+            })
+        });
+        let mut y = u.as_flattened().to_vec();
+        let mut dy = vec![0.0; y.len()];
+        let nodes = dg.n_nodes() as u64;
+        let (mut rk4, mut ck) =
+            (ExplicitRungeKutta::new(ButcherTableau::rk4(), y.len()), LowStorageRk::carpenter_kennedy_rk45(y.len()));
+        g.throughput(Throughput::Elements(nodes));
+        g.bench_function(format!("bare rhs/{label}"), |b| {
+            b.iter(|| pool.install(|| OdeSystem::rhs(&mut dg, 0.0, black_box(&y), &mut dy).expect("rhs")))
+        });
+        // Steps of 1 ns: the state barely moves, so every iteration costs the same.
+        g.throughput(Throughput::Elements(4 * nodes));
+        g.bench_function(format!("rk4 step/{label}"), |b| {
+            b.iter(|| pool.install(|| rk4.step(&mut dg, 0.0, &mut y, 1e-9, None).expect("step")))
+        });
+        g.throughput(Throughput::Elements(5 * nodes));
+        g.bench_function(format!("ck45 step/{label}"), |b| {
+            b.iter(|| pool.install(|| ck.step(&mut dg, 0.0, &mut y, 1e-9, None).expect("step")))
+        });
+    }
+    g.finish();
+}
+
 fn benches(c: &mut Criterion) {
     flux_dim::<2, 4>(c);
     flux_dim::<3, 5>(c);
@@ -132,5 +178,5 @@ fn benches(c: &mut Criterion) {
     rhs_dim::<3, 5>(c, 1 << 16);
 }
 
-criterion_group!(euler_benches, benches);
+criterion_group!(euler_benches, benches, rk_step);
 criterion_main!(euler_benches);

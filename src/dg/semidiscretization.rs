@@ -252,6 +252,11 @@ impl<const D: usize, const NV: usize, H: SpatialOperator<D, NV>> OdeSystem for S
     fn stable_step(&self, t: f64, y: &[f64]) -> Result<f64, DgError> {
         self.max_dt(nodal(self, y, "y")?, t, 1.0)
     }
+    /// The space's parallelism: rayon (on a pool of more than one thread) lets
+    /// the time integrators update the state in parallel chunks too.
+    fn parallel(&self) -> bool {
+        self.space.effective_parallelism() == super::Parallelism::Rayon
+    }
 }
 
 /// `y` as nodal states, or [`DgError::SizeMismatch`].

@@ -98,6 +98,14 @@ pub trait OdeSystem {
     fn stable_step(&self, _t: f64, _y: &[f64]) -> Result<f64, Self::Error> {
         Ok(f64::INFINITY)
     }
+    /// Whether the integrators may update this system's state in parallel
+    /// chunks on the current rayon pool (default false): a large system whose
+    /// right-hand side is itself parallel says so, and the Runge–Kutta
+    /// drivers' stage updates then use both memory channels. The updates are
+    /// elementwise, so results do not depend on it.
+    fn parallel(&self) -> bool {
+        false
+    }
 }
 
 /// An [`OdeSystem`] from a closure that cannot fail.

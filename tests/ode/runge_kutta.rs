@@ -259,3 +259,55 @@ fn courant_retry_redoes_non_finite_steps() {
     assert_eq!(stats.rhs_evaluations, 5 * (stats.steps + stats.rejected), "{stats:?}");
     assert_eq!(rk.stats(), stats, "the integrator's counters since construction");
 }
+
+/// A large system of decoupled nonlinear oscillators that may ask for
+/// parallel stage updates.
+struct Many {
+    parallel: bool,
+}
+impl OdeSystem for Many {
+    type Error = std::convert::Infallible;
+    fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error> {
+        for (i, (d, v)) in dy.chunks_exact_mut(2).zip(y.chunks_exact(2)).enumerate() {
+            let w = 1.0 + 1e-5 * i as f64;
+            d[0] = v[1];
+            d[1] = -w * w * v[0].sin();
+        }
+        Ok(())
+    }
+    fn parallel(&self) -> bool {
+        self.parallel
+    }
+}
+
+/// The Runge–Kutta drivers' fused stage updates (issue #12, item 2) run in
+/// parallel chunks when the system asks for it on a pool of two threads,
+/// and give bitwise what one thread and the serial updates give, for the
+/// classical, the adaptive and the low-storage drivers (a state of 2^17
+/// values, above the parallel threshold).
+#[test]
+fn parallel_stage_updates_are_bitwise_the_serial_ones() {
+    let n = 1 << 17;
+    let y0: Vec<f64> = (0..n).map(|i| 1e-3 * (i % 1000) as f64).collect();
+    let run = |threads: usize, parallel: bool| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| {
+            let mut sys = Many { parallel };
+            let mut a = y0.clone();
+            ExplicitRungeKutta::new(ButcherTableau::rk4(), n)
+                .integrate(&mut sys, &mut a, 0.0, 0.5, 0.05, None)
+                .unwrap();
+            let mut b = y0.clone();
+            let params = AdaptiveParams { atol: 1e-8, rtol: 1e-8, ..Default::default() };
+            ExplicitRungeKutta::new(ButcherTableau::dormand_prince54(), n)
+                .integrate_adaptive(&mut sys, &mut b, 0.0, 0.5, &params, None)
+                .unwrap();
+            let mut c = y0.clone();
+            LowStorageRk::carpenter_kennedy_rk45(n).integrate(&mut sys, &mut c, 0.0, 0.5, 0.05, None).unwrap();
+            [a, b, c].map(|v| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>())
+        })
+    };
+    let serial = run(1, false);
+    assert_eq!(run(2, true), serial);
+    assert_eq!(run(2, false), serial);
+}

@@ -156,7 +156,7 @@ impl ExplicitRungeKutta {
             let hh = if last { t1 - t } else { h };
             self.stages(sys, t, y, hh, true, &mut hook)?;
             y_new.copy_from_slice(y);
-            self.combine(&mut y_new, hh, &b);
+            self.combine(&mut y_new, hh, &b, sys.parallel());
             let err = weighted_rms(
                 (0..n).map(|j| {
                     let e: f64 = (0..s).map(|i| (b[i] - b_hat[i]) * self.k[i][j]).sum::<f64>() * hh;

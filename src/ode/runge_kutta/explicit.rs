@@ -1,5 +1,6 @@
 //! Explicit Runge–Kutta integration by Butcher tableau, fixed step.
 
+use super::fused::linear_combination;
 use crate::ode::{
     ButcherTableau, DEFAULT_GROWTH_LIMIT, IntegrationStats, OdeError, OdeSystem, StageHook, check_bounded,
     check_growth_factor, check_size, check_step, equal_steps, stats_since,
@@ -12,6 +13,8 @@ pub struct ExplicitRungeKutta {
     pub(super) tableau: ButcherTableau,
     pub(super) k: Vec<Vec<f64>>,
     pub(super) stage: Vec<f64>,
+    /// The stage weights `h a_ij` or `h b_i` of the pass being made.
+    pub(super) weights: Vec<f64>,
     pub(super) stats: IntegrationStats,
     pub(super) growth_limit: Option<f64>,
 }
@@ -24,6 +27,7 @@ impl ExplicitRungeKutta {
             tableau,
             k: vec![vec![0.0; n]; s],
             stage: vec![0.0; n],
+            weights: vec![0.0; s],
             stats: IntegrationStats::default(),
             growth_limit: Some(DEFAULT_GROWTH_LIMIT),
         }
@@ -58,22 +62,18 @@ impl ExplicitRungeKutta {
         hook: &mut Option<StageHook<'_>>,
     ) -> Result<(), OdeError> {
         let s = self.tableau.stages();
+        let parallel = sys.parallel();
         sys.begin_step(t, y, s - usize::from(first_stage_known)).map_err(|e| OdeError::rhs(t, e))?;
         for i in 0..s {
             if i == 0 && first_stage_known {
                 continue;
             }
             let ti = t + self.tableau.c[i] * h;
-            self.stage.copy_from_slice(y);
+            // stage = y + Σ_j h a_ij k_j, one pass.
             for j in 0..i {
-                let a = self.tableau.a(i, j);
-                if a != 0.0 {
-                    let ha = h * a;
-                    for (st, kj) in self.stage.iter_mut().zip(&self.k[j]) {
-                        *st += ha * kj;
-                    }
-                }
+                self.weights[j] = h * self.tableau.a(i, j);
             }
+            linear_combination(&mut self.stage, Some(y), &self.weights[..i], &self.k[..i], parallel);
             if i > 0 {
                 if let Some(f) = hook.as_mut() {
                     f(ti, &mut self.stage);
@@ -87,16 +87,12 @@ impl ExplicitRungeKutta {
         Ok(())
     }
 
-    /// `y += h Σ b_i k_i`.
-    pub(super) fn combine(&self, y: &mut [f64], h: f64, b: &[f64]) {
-        for (i, &bi) in b.iter().enumerate() {
-            if bi != 0.0 {
-                let hb = h * bi;
-                for (yv, kv) in y.iter_mut().zip(&self.k[i]) {
-                    *yv += hb * kv;
-                }
-            }
+    /// `y += h Σ b_i k_i`, one pass.
+    pub(super) fn combine(&mut self, y: &mut [f64], h: f64, b: &[f64], parallel: bool) {
+        for (w, &bi) in self.weights.iter_mut().zip(b) {
+            *w = h * bi;
         }
+        linear_combination(y, None, &self.weights[..b.len()], &self.k[..b.len()], parallel);
     }
 
     /// The state size the integrator was built for.
@@ -135,7 +131,7 @@ impl ExplicitRungeKutta {
         check_step(t, h)?;
         self.stages(sys, t, y, h, false, &mut hook)?;
         let b = std::mem::take(&mut self.tableau.b);
-        self.combine(y, h, &b);
+        self.combine(y, h, &b, sys.parallel());
         self.tableau.b = b;
         if let Some(f) = hook.as_mut() {
             f(t + h, y);

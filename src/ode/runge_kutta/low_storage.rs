@@ -9,6 +9,7 @@
 //! Phys. 35 (1980) 48–56; M. H. Carpenter, C. A. Kennedy, *Fourth-order
 //! 2N-storage Runge–Kutta schemes*, NASA TM-109112 (1994).
 
+use super::fused::low_storage_update;
 use crate::ode::{
     ButcherTableau, DEFAULT_GROWTH_LIMIT, IntegrationStats, OdeError, OdeSystem, StageHook, check_bounded,
     check_growth_factor, check_size, check_step, equal_steps, stats_since,
@@ -157,10 +158,7 @@ impl LowStorageRk {
             let (ai, bi) = (self.a[i], self.b[i]);
             // A_1 = 0: the first stage starts the register afresh, so a non-finite value left by a failed
             // step (redone by `TimeStep::CourantRetry`) cannot leak in through 0 · NaN.
-            for ((acc, yv), fv) in self.acc.iter_mut().zip(y.iter_mut()).zip(&self.f) {
-                *acc = if i == 0 { h * fv } else { ai * *acc + h * fv };
-                *yv += bi * *acc;
-            }
+            low_storage_update(&mut self.acc, y, &self.f, (ai, bi, h), i == 0, sys.parallel());
             let tn = if i + 1 < self.c.len() { t + self.c[i + 1] * h } else { t + h };
             if let Some(f) = hook.as_mut() {
                 f(tn, y);

@@ -6,6 +6,7 @@
 
 mod adaptive;
 mod explicit;
+mod fused;
 mod low_storage;
 mod tableau;
 
