@@ -11,7 +11,7 @@ use kinspray_verification::drivers::{
     MeshSpec, ScalarCase, TubeFlux, run_shock_tube, scalar_convergence, shock_tube_cases,
 };
 use kinspray_verification::studies::{
-    AdamsOrder, Advection, BurgersMms, EulerMms, EulerVortex, FreeStream, Hydro, Impact, Nozzle, NsExact, NsMms,
+    AdamsOrder, Advection, BurgersMms, EulerMms, EulerVortex, FreeStream, Hydro, Impact, Nozzle, NsExact, NsMms, Peers,
     RkOrder, ShockCapturing, ShockCapturing2d, ShockTubes, ShockWorkPrecision, UnderexpandedJet,
     UnderexpandedJetDegree,
 };
@@ -35,6 +35,13 @@ fn quick(study: &dyn Study, decreasing: bool) -> Vec<ConvergenceResult> {
 fn pin(test: &str, all: &[ConvergenceResult]) {
     let file = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/reference-errors/quick_tier.json");
     check_pinned(&file, test, all).unwrap_or_else(|e| panic!("{e}"));
+}
+
+/// PyFR's vortex (issue #12's peer case): N = 3 on 16²–64² over t = 1,
+/// order ≥ 3.3 (pre-asymptotic there: pairwise 3.42), errors pinned.
+#[test]
+fn peers() {
+    assert_eq!(quick(&Peers, true).len(), 1);
 }
 
 /// Exact viscous flows (issue #13): Couette N = 1, Poiseuille N = 2 marched

@@ -13,6 +13,7 @@ pub mod impact;
 mod navier_stokes;
 mod nozzle;
 mod ns_exact;
+mod pyfr_vortex;
 mod rk_order;
 mod sedov;
 mod shock_capturing;
@@ -39,6 +40,10 @@ pub use nozzle::{
 pub use ns_exact::{
     CHANNEL_HEIGHT, CHANNEL_VELOCITY, ExactFlow, becker, becker_errors, becker_gas, becker_viscosity_ratio,
     channel_errors, couette, ns_exact_convergence, poiseuille,
+};
+pub use pyfr_vortex::{
+    PYFR_VORTEX_MACH, PYFR_VORTEX_PERIOD, PYFR_VORTEX_RADIUS, PYFR_VORTEX_STRENGTH, PyfrVortexRun, pyfr_vortex_run,
+    pyfr_vortex_state,
 };
 pub use rk_order::{RkMethod, default_steps, rk_convergence, rk_stability_interval};
 pub use sedov::{SEDOV_ENERGY, SEDOV_RADIUS, SedovRun, run_sedov, run_sedov_with};

@@ -16,6 +16,7 @@ mod ns_mms;
 mod ode_work_precision;
 mod particle_impacts;
 mod particles_analytic;
+mod peers;
 mod rk_order;
 mod shock_capturing;
 mod shock_capturing_2d;
@@ -40,6 +41,7 @@ pub use ns_exact::NsExact;
 pub use ns_mms::NsMms;
 pub use ode_work_precision::OdeWorkPrecision;
 pub use particles_analytic::ParticlesAnalytic;
+pub use peers::Peers;
 pub use rk_order::RkOrder;
 pub use shock_capturing::ShockCapturing;
 pub use shock_capturing_2d::{ShockCapturing2d, double_mach_runs};
@@ -80,6 +82,7 @@ pub fn all() -> Vec<Box<dyn Study>> {
         Box::new(NsExact),
         Box::new(Nozzle),
         Box::new(WorkPrecision),
+        Box::new(Peers),
     ]
 }
 
