@@ -283,11 +283,11 @@ impl OdeSystem for Many {
 /// The Runge–Kutta drivers' fused stage updates (issue #12, item 2) run in
 /// parallel chunks when the system asks for it on a pool of two threads,
 /// and give bitwise what one thread and the serial updates give, for the
-/// classical, the adaptive and the low-storage drivers (a state of 2^17
-/// values, above the parallel threshold).
+/// classical, the adaptive and the low-storage drivers (a state of 2^17 + 6
+/// values, above the parallel threshold and with a short last chunk).
 #[test]
 fn parallel_stage_updates_are_bitwise_the_serial_ones() {
-    let n = 1 << 17;
+    let n = (1 << 17) + 6;
     let y0: Vec<f64> = (0..n).map(|i| 1e-3 * (i % 1000) as f64).collect();
     let run = |threads: usize, parallel: bool| {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();

@@ -155,8 +155,7 @@ impl ExplicitRungeKutta {
             let last = t + h >= t1 - 1e-14 * t1.abs().max(1.0);
             let hh = if last { t1 - t } else { h };
             self.stages(sys, t, y, hh, true, &mut hook)?;
-            y_new.copy_from_slice(y);
-            self.combine(&mut y_new, hh, &b, sys.parallel());
+            self.combine(&mut y_new, Some(y), hh, &b, sys.parallel());
             let err = weighted_rms(
                 (0..n).map(|j| {
                     let e: f64 = (0..s).map(|i| (b[i] - b_hat[i]) * self.k[i][j]).sum::<f64>() * hh;

@@ -87,12 +87,12 @@ impl ExplicitRungeKutta {
         Ok(())
     }
 
-    /// `y += h Σ b_i k_i`, one pass.
-    pub(super) fn combine(&mut self, y: &mut [f64], h: f64, b: &[f64], parallel: bool) {
+    /// `out = base + h Σ b_i k_i` (`base`: `out` itself when `None`), one pass.
+    pub(super) fn combine(&mut self, out: &mut [f64], base: Option<&[f64]>, h: f64, b: &[f64], parallel: bool) {
         for (w, &bi) in self.weights.iter_mut().zip(b) {
             *w = h * bi;
         }
-        linear_combination(y, None, &self.weights[..b.len()], &self.k[..b.len()], parallel);
+        linear_combination(out, base, &self.weights[..b.len()], &self.k[..b.len()], parallel);
     }
 
     /// The state size the integrator was built for.
@@ -131,7 +131,7 @@ impl ExplicitRungeKutta {
         check_step(t, h)?;
         self.stages(sys, t, y, h, false, &mut hook)?;
         let b = std::mem::take(&mut self.tableau.b);
-        self.combine(y, h, &b, sys.parallel());
+        self.combine(y, None, h, &b, sys.parallel());
         self.tableau.b = b;
         if let Some(f) = hook.as_mut() {
             f(t + h, y);
