@@ -42,6 +42,10 @@ fn pin(test: &str, all: &[ConvergenceResult]) {
 #[test]
 fn peers() {
     assert_eq!(quick(&Peers, true).len(), 1);
+    use kinspray_verification::drivers::pyfr_vortex_run;
+    for (cells, t_end, threads) in [(0, 1.0, 1), (4, f64::NAN, 1), (4, -1.0, 1), (4, 1.0, 0)] {
+        assert!(pyfr_vortex_run(3, cells, t_end, threads).is_err(), "{cells} {t_end} {threads}");
+    }
 }
 
 /// Exact viscous flows (issue #13): Couette N = 1, Poiseuille N = 2 marched

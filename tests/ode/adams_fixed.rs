@@ -402,6 +402,20 @@ fn bad_input_is_an_error_naming_the_parameter() {
         }
     }
     assert!(matches!(EachSystem::new(&Wide), Err(OdeError::InvalidParameter { field: "dim", .. })));
+    struct Empty;
+    impl BatchSystem for Empty {
+        fn dim(&self) -> usize {
+            0
+        }
+        fn rhs(&self, _i: usize, _t: f64, _y: &[f64], _dy: &mut [f64]) -> Result<(), String> {
+            Ok(())
+        }
+    }
+    assert!(matches!(EachSystem::new(&Empty), Err(OdeError::InvalidParameter { field: "dim", .. })));
+    // No systems at all: nothing to do, no error.
+    let mut none = AdamsFixedBatch::new(2, p, 0.0, vec![]).unwrap().with_block_size(64).unwrap();
+    assert!(none.is_empty());
+    assert_eq!(none.integrate(&Harmonic, 1.0).unwrap().steps, 0);
     // The step budget: the running systems fail where it ran out, with its message.
     let mut few = AdamsFixedBatch::new(2, AbmParams { max_steps: 10, ..p }, 0.0, harmonic_start(2)).unwrap();
     few.integrate(&Harmonic, 1.0).unwrap();

@@ -28,6 +28,17 @@ pub(super) struct Block<'a> {
 }
 
 impl Block<'_> {
+    /// Lane `j` fails at time `t` at its last kept state (the block's `y`).
+    fn fail(&mut self, n: usize, j: usize, t: f64, message: String) {
+        let len = self.len;
+        self.active[j] = false;
+        self.outcome[j] = BatchOutcome::Failed(message);
+        self.t_pub[j] = t;
+        for c in 0..n {
+            self.y_pub[j * n + c] = self.y[c * len + j];
+        }
+    }
+
     /// Stops lane `j` at time `t` with state `state(c)` and `outcome`.
     fn stop(&mut self, n: usize, j: usize, t: f64, state: impl Fn(usize) -> f64, outcome: BatchOutcome) {
         self.active[j] = false;
@@ -232,9 +243,7 @@ impl Call {
                 if b.active[j] {
                     let e = OdeError::TooManySteps { time: t_last, steps: self.full };
                     let message = format!("system {}: {e}", b.first + j);
-                    let y = &*b.y;
-                    let state: Vec<f64> = (0..n).map(|c| y[c * len + j]).collect();
-                    b.stop(n, j, t_last, |c| state[c], BatchOutcome::Failed(message));
+                    b.fail(n, j, t_last, message);
                 }
             }
             return;
@@ -399,16 +408,13 @@ impl Call {
     /// Lanes whose right-hand side failed stop at their last good state.
     fn fail_lanes(&self, b: &mut Block<'_>, ws: &mut Scratch, t: f64) {
         let n = self.n;
-        let len = b.len;
         for (j, time, message) in ws.failures.drain(..) {
             if !b.active[j] {
                 continue;
             }
             let system = b.first + j;
             let e = OdeError::rhs(time, super::batch::BatchRhsError { system, time, message });
-            let y = &*b.y;
-            let state: Vec<f64> = (0..n).map(|c| y[c * len + j]).collect();
-            b.stop(n, j, t, |c| state[c], BatchOutcome::Failed(e.to_string()));
+            b.fail(n, j, t, e.to_string());
         }
     }
 
@@ -425,9 +431,8 @@ impl Call {
             }
             if let Some(c) = (0..n).find(|&c| !ws.yc[c * len + j].is_finite()) {
                 let e = OdeError::NonFinite { time: t1, index: c, value: ws.yc[c * len + j] };
-                let state: Vec<f64> = (0..n).map(|c| b.y[c * len + j]).collect();
                 let message = format!("system {}: {e}", b.first + j);
-                b.stop(n, j, t, |c| state[c], BatchOutcome::Failed(message));
+                b.fail(n, j, t, message);
             }
         }
     }
@@ -465,9 +470,9 @@ impl Call {
                 stats.stiff_steps += 1;
                 if self.method.p.stiffness == StiffnessPolicy::Fail {
                     let state: Vec<f64> = (0..n).map(|c| b.y[c * len + j]).collect();
-                    let e = OdeError::Stiff { time: t, step: dt, h_lambda: rho * dt, limit, state: state.clone() };
+                    let e = OdeError::Stiff { time: t, step: dt, h_lambda: rho * dt, limit, state };
                     let message = format!("system {}: {e}", b.first + j);
-                    b.stop(n, j, t, |c| state[c], BatchOutcome::Failed(message));
+                    b.fail(n, j, t, message);
                 }
             }
         }

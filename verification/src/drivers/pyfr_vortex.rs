@@ -72,6 +72,11 @@ pub struct PyfrVortexRun {
 /// solver), Carpenter–Kennedy RK4(5) at Courant number 0.5, on a rayon pool
 /// of `threads` threads.
 pub fn pyfr_vortex_run(degree: usize, cells: usize, t_end: f64, threads: usize) -> Result<PyfrVortexRun, String> {
+    if threads == 0 || cells == 0 || !(t_end.is_finite() && t_end > 0.0) {
+        return Err(format!(
+            "threads ({threads}) and cells ({cells}) must be at least 1 and t_end ({t_end}) positive and finite"
+        ));
+    }
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|e| e.to_string())?;
     let mesh = CartesianMesh::<2>::cube(-10.0, 10.0, cells, true).build().map_err(|e| e.to_string())?;
     let law = Euler::<2>::new(IdealGas::AIR);
