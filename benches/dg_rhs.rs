@@ -21,7 +21,7 @@ fn bench_dim<const D: usize>(c: &mut Criterion, target_nodes: usize) {
         let mesh = CartesianMesh::<D>::cube(-1.0, 1.0, cells, true).build().expect("mesh");
         let velocity: [f64; D] = std::array::from_fn(|d| [1.0, 0.5, 0.25][d]);
         for (label, par) in [("1 thread", Parallelism::Serial), ("all threads", Parallelism::Rayon)] {
-            let params = DgParams { degree: p, parallelism: par };
+            let params = DgParams { degree: p, parallelism: par, ..Default::default() };
             let mut dg =
                 Dg::new(&mesh, LinearAdvection::new(velocity), Upwind, WeakForm, BoundaryConditions::new(), params)
                     .expect("dg");

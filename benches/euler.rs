@@ -120,7 +120,7 @@ where
         let cells = ((target_nodes / per_elem) as f64).powf(1.0 / D as f64).round().max(2.0) as usize;
         let mesh = CartesianMesh::<D>::cube(-1.0, 1.0, cells, true).build().expect("mesh");
         for (label, par) in [("1 thread", Parallelism::Serial), ("all threads", Parallelism::Rayon)] {
-            let params = DgParams { degree: p, parallelism: par };
+            let params = DgParams { degree: p, parallelism: par, ..Default::default() };
             let id = |form: &str| BenchmarkId::new(format!("{form}/{label}"), format!("N={p}"));
             bench_rhs::<D, NV, _, _>(&mut g, id("weak"), &mesh, (Hllc::default(), WeakForm), params);
             // Trixi.jl's benchmark setting: weak form with the local Lax-Friedrichs (Rusanov) surface flux.
@@ -139,7 +139,7 @@ fn rk_step(c: &mut Criterion) {
     let law = Euler::<2>::new(IdealGas::AIR);
     for (label, par, threads) in [("1 thread", Parallelism::Serial, 1), ("2 threads", Parallelism::Rayon, 2)] {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool");
-        let params = DgParams { degree: 3, parallelism: par };
+        let params = DgParams { degree: 3, parallelism: par, ..Default::default() };
         let mut dg: Dg<2, 4, Euler<2>, Rusanov, WeakForm> =
             Dg::new(&mesh, law, Rusanov, WeakForm, BoundaryConditions::new(), params).expect("dg");
         let u = dg.project(|x| {

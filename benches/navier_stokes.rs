@@ -33,7 +33,8 @@ where
         let cells = ((target_nodes / per_elem) as f64).powf(1.0 / D as f64).round().max(2.0) as usize;
         let mesh = CartesianMesh::<D>::cube(-1e-3, 1e-3, cells, true).build().expect("mesh");
         for (label, par) in [("1 thread", Parallelism::Serial), ("all threads", Parallelism::Rayon)] {
-            let space = DgSpace::new(&mesh, DgParams { degree: p, parallelism: par }).expect("space");
+            let space =
+                DgSpace::new(&mesh, DgParams { degree: p, parallelism: par, ..Default::default() }).expect("space");
             let u = space.project(|x| {
                 euler.conservative(&Primitive {
                     density: 1.2 + 0.1 * (x[0] * 3e3).sin(),

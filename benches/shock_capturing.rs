@@ -118,7 +118,7 @@ fn benches(c: &mut Criterion) {
     let hg = || HennemannGassner::new(DensityTimesPressure);
     let half = || FixedBlending::new(0.5).expect("alpha");
     for (label, par) in [("1 thread", Parallelism::Serial), ("all threads", Parallelism::Rayon)] {
-        let params = DgParams { degree: 3, parallelism: par };
+        let params = DgParams { degree: 3, parallelism: par, ..Default::default() };
         let id = |name: &str| BenchmarkId::new(name, label);
         bench_rhs(&mut g, id("weak"), &mesh, WeakForm, params);
         bench_rhs(

@@ -11,7 +11,7 @@
 //! the parallel check asks for fewer allocations than evaluations: a kernel
 //! that allocated once per call, per element or per face would fail it.
 
-use kinspray::dg::{BoundaryConditions, Dg, DgParams, Dirichlet, FluxDifferencing, Parallelism, WeakForm};
+use kinspray::dg::{BoundaryConditions, Dg, DgParams, Dirichlet, FluxDifferencing, NodeSet, Parallelism, WeakForm};
 use kinspray::equations::{Burgers, LinearAdvection};
 use kinspray::mesh::CartesianMesh;
 use kinspray::riemann::{BurgersEntropyConservative, Rusanov, Upwind};
@@ -85,7 +85,7 @@ fn rhs_does_not_allocate() {
     let mut mesh = CartesianMesh::<3>::cube(0.0, 1.0, 4, false).build().unwrap();
     mesh.perturb(0.2, 3).unwrap();
     for par in [Parallelism::Serial, Parallelism::Rayon] {
-        let params = DgParams { degree: 3, parallelism: par };
+        let params = DgParams { degree: 3, parallelism: par, ..Default::default() };
         let bcs =
             BoundaryConditions::new().with_all(mesh.boundary_tags(), || Dirichlet(|x: &[f64; 3], t: f64| [x[0] + t]));
         let mut a = Dg::new(&mesh, LinearAdvection::new([1.0, 0.3, 0.2]), Upwind, WeakForm, bcs, params).unwrap();
@@ -103,6 +103,18 @@ fn rhs_does_not_allocate() {
             }
         });
         assert!(allowed(n), "{par:?}: weak form allocated {n} times in {CALLS} RHS evaluations");
+        // Gauss-Legendre nodes: the trace pass and the line lifting as well.
+        let bcs =
+            BoundaryConditions::new().with_all(mesh.boundary_tags(), || Dirichlet(|x: &[f64; 3], t: f64| [x[0] + t]));
+        let gl = DgParams { nodes: NodeSet::GaussLegendre, ..params };
+        let mut g = Dg::new(&mesh, LinearAdvection::new([1.0, 0.3, 0.2]), Upwind, WeakForm, bcs, gl).unwrap();
+        g.rhs(&u, 0.0, &mut du).unwrap();
+        let n = count(par, || {
+            for k in 0..CALLS {
+                g.rhs(&u, k as f64, &mut du).unwrap();
+            }
+        });
+        assert!(allowed(n), "{par:?}: Gauss-Legendre weak form allocated {n} times in {CALLS} RHS evaluations");
         let bcs = BoundaryConditions::new().with_all(mesh.boundary_tags(), || Dirichlet(|_: &[f64; 3], _| [1.0]));
         let mut s =
             Dg::new(&mesh, Burgers::<3>::new(), Rusanov, FluxDifferencing(BurgersEntropyConservative), bcs, params)
@@ -135,7 +147,7 @@ fn navier_stokes_rhs_does_not_allocate() {
     let euler: Euler<3> = *ns.euler();
     for par in [Parallelism::Serial, Parallelism::Rayon] {
         for scheme in [ViscousScheme::Br1, ViscousScheme::Ldg] {
-            let space = DgSpace::new(&mesh, DgParams { degree: 3, parallelism: par }).unwrap();
+            let space = DgSpace::new(&mesh, DgParams { degree: 3, parallelism: par, ..Default::default() }).unwrap();
             let bcs = BoundaryConditions::new().with_all(mesh.boundary_tags(), || NoSlipWall::adiabatic(euler));
             let hyp = HyperbolicOperator::new(&space, euler, Hllc::default(), WeakForm, bcs.clone()).unwrap();
             let visc = ParabolicOperator::new(&space, ns, scheme, bcs).unwrap();
@@ -172,7 +184,7 @@ fn shock_capturing_does_not_allocate() {
     mesh.perturb(0.2, 5).unwrap();
     let law = Euler::<3>::new(IdealGas::AIR);
     for par in [Parallelism::Serial, Parallelism::Rayon] {
-        let params = DgParams { degree: 3, parallelism: par };
+        let params = DgParams { degree: 3, parallelism: par, ..Default::default() };
         let bcs = BoundaryConditions::new().with_all(mesh.boundary_tags(), || Extrapolation);
         let vol = SubcellBlending::new(
             FluxDifferencing(Ranocha),

@@ -11,8 +11,8 @@ use kinspray_verification::drivers::{
     MeshSpec, ScalarCase, TubeFlux, run_shock_tube, scalar_convergence, shock_tube_cases,
 };
 use kinspray_verification::studies::{
-    AdamsOrder, Advection, BurgersMms, EulerMms, EulerVortex, FreeStream, Hydro, Impact, Nozzle, NsExact, NsMms, Peers,
-    RkOrder, ShockCapturing, ShockCapturing2d, ShockTubes, ShockWorkPrecision, UnderexpandedJet,
+    AdamsOrder, Advection, BurgersMms, EulerMms, EulerVortex, FreeStream, GaussLegendre, Hydro, Impact, Nozzle,
+    NsExact, NsMms, Peers, RkOrder, ShockCapturing, ShockCapturing2d, ShockTubes, ShockWorkPrecision, UnderexpandedJet,
     UnderexpandedJetDegree,
 };
 use kinspray_verification::study::{Study, Tier};
@@ -45,6 +45,21 @@ fn peers() {
     use kinspray_verification::drivers::pyfr_vortex_run;
     for (cells, t_end, threads) in [(0, 1.0, 1), (4, f64::NAN, 1), (4, -1.0, 1), (4, 1.0, 0)] {
         assert!(pyfr_vortex_run(3, cells, t_end, threads).is_err(), "{cells} {t_end} {threads}");
+    }
+}
+
+/// The DGSEM on Gauss–Legendre nodes (issue #12): advection N = 3
+/// (Cartesian) and N = 2 (perturbed), the vortex N = 2 on the Cartesian
+/// levels of the `euler-vortex` quick tier, orders and pinned errors; the
+/// vortex errors at least 2x below the Gauss–Lobatto ones on the same
+/// meshes (measured 2.3-2.5x: the quadrature exact to degree 2N + 1).
+#[test]
+fn gauss_legendre() {
+    let gl = quick(&GaussLegendre, true);
+    let lgl = EulerVortex.run(Tier::Quick).unwrap_or_else(|e| panic!("{e}")).results;
+    let density = |r: &[ConvergenceResult]| r.iter().find(|r| r.norm == "L2(density)").unwrap().error.clone();
+    for (a, b) in density(&gl).iter().zip(density(&lgl)) {
+        assert!(*a < 0.5 * b, "Gauss-Legendre {a:e}, Gauss-Lobatto {b:e}");
     }
 }
 

@@ -9,6 +9,15 @@
 //! each in parallel) into a face-node buffer, and each element gathers its
 //! faces' values through the space's tables. A volume integral with a
 //! pre-pass ([`VolumeIntegral::prepare`]) runs it before both passes.
+//!
+//! On Gauss–Legendre nodes ([`super::NodeSet::GaussLegendre`]) a first
+//! pass interpolates every element's face traces (checked admissible, an
+//! error naming the element, the face node's nearest volume node and the
+//! interpolated state otherwise), the face fluxes read those, and the
+//! surface term of face node $k$ is lifted onto the whole line through it
+//! with $\ell_j(\pm 1)/w_j$ instead of $1/w_0$ at the face node
+//! (see `traces.rs`). Only volume integrals that say so
+//! ([`VolumeIntegral::supports_gauss_legendre`]: the weak form) are accepted there.
 
 use super::kernel::{KernelJob, LineLength, dispatch};
 use super::space::check_cfl;
@@ -31,13 +40,16 @@ pub struct HyperbolicOperator<const D: usize, const NV: usize, L, F, V> {
     source: Option<Box<dyn Source<D, NV>>>,
     /// Face-node fluxes of one right-hand side (interior faces, then boundary faces).
     face_flux: Vec<[f64; NV]>,
+    /// Gauss–Legendre spaces: every element's interpolated face states
+    /// (empty on Gauss–Lobatto spaces, which read face states at nodes).
+    traces: Vec<[f64; NV]>,
     /// The volume integral's per-element pre-pass values.
     volume_cache: Vec<f64>,
     /// The result of an added (not first) evaluation, before it is added.
     scratch: Vec<[f64; NV]>,
     /// The shape of the space it was built on: nodes, elements, degree,
     /// interior and boundary faces, boundary tags.
-    shape: [usize; 6],
+    shape: [usize; 7],
     /// Evaluations left that keep the pre-pass of the step's start
     /// ([`SpatialOperator::begin_step`] with [`super::PrePassFrequency::EveryStep`]).
     kept_for: usize,
@@ -50,7 +62,10 @@ where
     V: VolumeIntegral<D, NV, L>,
 {
     /// The operator on `space`. Every boundary tag of the space's mesh needs
-    /// a condition in `bcs`, and every condition must name one of its tags.
+    /// a condition in `bcs`, and every condition must name one of its tags;
+    /// on a space that interpolates its faces (Gauss–Legendre nodes) the
+    /// volume integral must support it
+    /// ([`VolumeIntegral::supports_gauss_legendre`]).
     pub fn new(
         space: &DgSpace<D>,
         law: L,
@@ -58,6 +73,9 @@ where
         volume: V,
         bcs: BoundaryConditions<D, NV>,
     ) -> Result<Self, DgError> {
+        if !volume.supports_gauss_legendre() {
+            space.require_face_nodes("this volume integral (flux differencing or shock capturing)")?;
+        }
         let bcs = bcs.resolve(space.boundary_tags())?;
         let fl = space.nodes_per_face();
         let face_flux = vec![[0.0; NV]; (space.n_interior_faces() + space.n_boundary_faces()) * fl];
@@ -69,6 +87,7 @@ where
             bcs,
             source: None,
             face_flux,
+            traces: vec![[0.0; NV]; if space.interpolates_faces() { space.n_traces() } else { 0 }],
             volume_cache,
             scratch: Vec::new(),
             shape: space.shape(),
@@ -152,12 +171,14 @@ where
             self.pre_pass(space, u, t)?;
         }
         let mut face_flux = std::mem::take(&mut self.face_flux);
-        let mut result = self.evaluate(space, u, t, &mut face_flux, du);
+        let mut traces = std::mem::take(&mut self.traces);
+        let mut result = self.evaluate(space, u, t, &mut traces, &mut face_flux, du);
         if result.is_err() {
             // Rare path: name the culprit deterministically, not the first thread's find.
-            result = self.first_failure(space, u, t, &face_flux, du);
+            result = self.first_failure(space, u, t, &mut traces, &face_flux, du);
         }
         self.face_flux = face_flux;
+        self.traces = traces;
         result
     }
 
@@ -176,19 +197,25 @@ where
         r
     }
 
-    /// The first inadmissible node in element order, else the first element
+    /// The first inadmissible node in element order, else the first
+    /// inadmissible face trace (Gauss–Legendre), else the first element
     /// (in order) whose right-hand side is not finite.
     fn first_failure(
         &self,
         space: &DgSpace<D>,
         u: &[[f64; NV]],
         t: f64,
+        traces: &mut [[f64; NV]],
         face_flux: &[[f64; NV]],
         du: &mut [[f64; NV]],
     ) -> Result<(), DgError> {
         first_inadmissible(&self.law, space, u, t)?;
         let n = super::kernel::Dynamic(space.ops.n());
         let nn = space.tensor.len();
+        if space.interpolates_faces() {
+            let per = traces.len() / space.n_elements.max(1);
+            traces.chunks_mut(per).enumerate().try_for_each(|(e, out)| self.element_traces(space, n, u, t, e, out))?;
+        }
         du.chunks_mut(nn).enumerate().try_for_each(|(e, out)| self.element(space, n, u, face_flux, t, e, out))
     }
 
@@ -199,11 +226,18 @@ where
         space: &DgSpace<D>,
         u: &[[f64; NV]],
         t: f64,
+        traces: &mut [[f64; NV]],
         face_flux: &mut [[f64; NV]],
         du: &mut [[f64; NV]],
     ) -> Result<(), DgError> {
         let fl = space.tensor.face_len();
-        let face_job = |(i, out): (usize, &mut [[f64; NV]])| self.face_fluxes(space, u, t, i, out);
+        let face_states: &[[f64; NV]] = if space.interpolates_faces() {
+            dispatch(space.ops.n(), Traces { op: self, space, u, t, traces: &mut *traces })?;
+            traces
+        } else {
+            u
+        };
+        let face_job = |(i, out): (usize, &mut [[f64; NV]])| self.face_fluxes(space, face_states, t, i, out);
         match space.effective_parallelism() {
             Parallelism::Serial => face_flux.chunks_mut(fl).enumerate().for_each(face_job),
             Parallelism::Rayon => face_flux.par_chunks_mut(fl).enumerate().for_each(face_job),
@@ -229,8 +263,54 @@ where
         }
     }
 
+    /// Every element's face traces into `traces` (Gauss–Legendre spaces).
+    fn traces<N: LineLength>(
+        &self,
+        space: &DgSpace<D>,
+        n: N,
+        u: &[[f64; NV]],
+        t: f64,
+        traces: &mut [[f64; NV]],
+    ) -> Result<(), DgError> {
+        let per = 2 * D * space.tensor.face_len();
+        let job = |(e, out): (usize, &mut [[f64; NV]])| self.element_traces(space, n, u, t, e, out);
+        match space.effective_parallelism() {
+            Parallelism::Serial => traces.chunks_mut(per).enumerate().try_for_each(job),
+            Parallelism::Rayon => traces.par_chunks_mut(per).enumerate().try_for_each(job),
+        }
+    }
+
+    /// The face traces of element `e`, each checked admissible: an error
+    /// names the element, the volume node where the face node's line meets
+    /// the face's side of the element, and the interpolated state.
+    #[inline(always)]
+    fn element_traces<N: LineLength>(
+        &self,
+        space: &DgSpace<D>,
+        n: N,
+        u: &[[f64; NV]],
+        t: f64,
+        e: usize,
+        out: &mut [[f64; NV]],
+    ) -> Result<(), DgError> {
+        let nn = space.tensor.len();
+        super::traces::element_traces(space, n, &u[e * nn..(e + 1) * nn], out);
+        let fl = space.tensor.face_len();
+        for (q, ut) in out.iter().enumerate() {
+            if let Err(err) = self.law.check_state(ut) {
+                let (f, k) = (q / fl, q % fl);
+                let node = space.local_face_nodes[f * fl + k] as usize;
+                let reason = format!("state interpolated to face {f}, face node {k}: {}", err.reason);
+                return Err(space.state_error(t, e, node, ut, reason));
+            }
+        }
+        Ok(())
+    }
+
     /// Numerical fluxes (scaled by the surface Jacobian) at the nodes of
-    /// interior face `i`, or of boundary face `i - n_interior`.
+    /// interior face `i`, or of boundary face `i - n_interior`, with the
+    /// face states read from `u` through the space's face tables (the
+    /// solution, or the traces on Gauss–Legendre spaces).
     #[inline]
     fn face_fluxes(&self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64, i: usize, out: &mut [[f64; NV]]) {
         let fl = out.len();
@@ -289,7 +369,10 @@ where
         let ctx = ElementContext::new(e, &self.volume_cache[e * cl..(e + 1) * cl], space.affine[e]);
         self.volume.element(&self.law, &space.ops, n, ctx, ue, metric, out);
         let lift = space.ops.inv_w_boundary;
-        for f in 0..2 * D {
+        if space.interpolates_faces() {
+            super::traces::lift_faces(space, n, e, face_flux, out);
+        }
+        for f in (0..2 * D).filter(|_| !space.interpolates_faces()) {
             let slot = e * 2 * D + f;
             let sign = space.gather_sign[slot] * lift;
             let local = &space.local_face_nodes[f * fl..(f + 1) * fl];
@@ -339,6 +422,28 @@ where
     #[inline]
     fn run<N: LineLength>(self, n: N) -> Self::Output {
         self.op.elements(self.space, n, self.u, self.face_flux, self.t, self.du)
+    }
+}
+
+/// The trace pass as a job for [`dispatch`].
+struct Traces<'a, const D: usize, const NV: usize, L, F, V> {
+    op: &'a HyperbolicOperator<D, NV, L, F, V>,
+    space: &'a DgSpace<D>,
+    u: &'a [[f64; NV]],
+    t: f64,
+    traces: &'a mut [[f64; NV]],
+}
+
+impl<const D: usize, const NV: usize, L, F, V> KernelJob for Traces<'_, D, NV, L, F, V>
+where
+    L: ConservationLaw<D, NV>,
+    F: NumericalFlux<D, NV, L>,
+    V: VolumeIntegral<D, NV, L>,
+{
+    type Output = Result<(), DgError>;
+    #[inline]
+    fn run<N: LineLength>(self, n: N) -> Self::Output {
+        self.op.traces(self.space, n, self.u, self.t, self.traces)
     }
 }
 

@@ -51,6 +51,7 @@ mod semidiscretization;
 pub mod shock_capturing;
 mod space;
 pub mod steady;
+mod traces;
 mod volume;
 
 pub use analysis::ErrorNorms;
@@ -59,7 +60,7 @@ pub use boundary::{
 };
 pub use hyperbolic::HyperbolicOperator;
 pub use operator::{Accumulate, SpatialOperator, StageLimiter};
-pub use operators::DgOperators;
+pub use operators::{DgOperators, NodeSet};
 pub use parabolic::{LDG_BOUNDARY_PENALTY, LDG_STEP_FACTOR, ParabolicOperator, ViscousScheme, viscous_step_factor};
 pub use sampler::{Location, Sampler};
 pub use semidiscretization::{Dg, Semidiscretization};

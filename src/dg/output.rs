@@ -11,7 +11,9 @@ impl<const D: usize> DgSpace<D> {
     /// the `extra` fields (derived quantities such as pressure or Mach number),
     /// on every element's linear sub-cells (see [`crate::io::vtk`]). At degree 0
     /// each element is one cell (line, quad or hexahedron on its vertices)
-    /// carrying its value at every corner, so ParaView shows the cells.
+    /// carrying its value at every corner, so ParaView shows the cells. On
+    /// Gauss–Legendre nodes every field is interpolated to the element's
+    /// Gauss–Lobatto points first, so the sub-cells reach the faces.
     pub fn write_vtu<const NV: usize>(
         &self,
         path: &Path,
@@ -35,20 +37,25 @@ impl<const D: usize> DgSpace<D> {
         let mut fields: Vec<PointField> =
             names.iter().zip(&columns).map(|(name, values)| PointField { name, components: 1, values }).collect();
         fields.extend_from_slice(extra);
+        // Fields of `nodes` values of their components each, or an error naming the first that is not.
+        let sized = |fields: &[PointField], nodes: usize| match fields
+            .iter()
+            .find(|f| f.values.len() != nodes * f.components)
+        {
+            Some(f) => Err(VtkError::Invalid {
+                field: "extra",
+                reason: format!(
+                    "`{}` has {} values for {nodes} nodes of {} components",
+                    f.name,
+                    f.values.len(),
+                    f.components
+                ),
+            }),
+            None => Ok(()),
+        };
         if self.ops.n() == 1 {
             // Degree 0: every value repeated at the element's 2^D corners.
-            if let Some(f) = fields.iter().find(|f| f.values.len() != self.n_elements * f.components) {
-                return Err(VtkError::Invalid {
-                    field: "extra",
-                    reason: format!(
-                        "`{}` has {} values for {} nodes of {} components",
-                        f.name,
-                        f.values.len(),
-                        self.n_elements,
-                        f.components
-                    ),
-                });
-            }
+            sized(&fields, self.n_elements)?;
             let m = 1 << D;
             let spread: Vec<Vec<f64>> = fields
                 .iter()
@@ -65,6 +72,18 @@ impl<const D: usize> DgSpace<D> {
                 .map(|(f, values)| PointField { name: f.name, components: f.components, values })
                 .collect();
             return write_vtu(path, &self.geometry.corners, 2, &cells);
+        }
+        if self.traced {
+            // Gauss-Legendre: the sub-cells on the Gauss-Lobatto points of
+            // each element, so the elements tile the domain without gaps.
+            sized(&fields, self.n_nodes())?;
+            let closed: Vec<Vec<f64>> = fields.iter().map(|f| self.on_closed_points(f.values, f.components)).collect();
+            let fields: Vec<PointField> = fields
+                .iter()
+                .zip(&closed)
+                .map(|(f, values)| PointField { name: f.name, components: f.components, values })
+                .collect();
+            return write_vtu(path, &self.closed_point_coordinates(), self.ops.n(), &fields);
         }
         write_vtu(path, self.node_coordinates(), self.ops.n(), &fields)
     }

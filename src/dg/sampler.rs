@@ -3,11 +3,13 @@
 //! An element maps the reference cube to physical space through the
 //! interpolant of its node coordinates (isoparametric),
 //! $\mathbf x(\boldsymbol\xi) = \sum_i \mathbf x_i\,\ell_i(\boldsymbol\xi)$ with
-//! tensor-product Lagrange polynomials on the LGL nodes. To evaluate the
+//! tensor-product Lagrange polynomials on the nodes (LGL or GL). To evaluate the
 //! solution at a point $\mathbf x^*$:
 //!
 //! 1. candidate elements come from a uniform background grid over the node
-//!    bounding boxes (each grid cell lists the elements whose box overlaps it);
+//!    bounding boxes (each grid cell lists the elements whose box overlaps it;
+//!    on GL nodes the box of the coordinates interpolated to the LGL points,
+//!    which reach the faces);
 //! 2. for each candidate whose box contains $\mathbf x^*$, Newton's method on
 //!    $\mathbf x(\boldsymbol\xi) = \mathbf x^*$ from the element centre,
 //!    $\boldsymbol\xi \leftarrow \boldsymbol\xi - J^{-1}(\mathbf x(\boldsymbol\xi) - \mathbf x^*)$ with
@@ -62,9 +64,12 @@ impl<const D: usize> Sampler<D> {
         let n = ops.n();
         let nn = dg.nodes_per_element();
         let x = dg.node_coordinates().to_vec();
+        // Bounding boxes of points that reach the faces (on Gauss-Legendre
+        // nodes the nodes themselves stop short of them).
+        let outline = if dg.interpolates_faces() { dg.closed_point_coordinates() } else { x.clone() };
         let mut lo = [f64::INFINITY; D];
         let mut hi = [f64::NEG_INFINITY; D];
-        for p in &x {
+        for p in &outline {
             for c in 0..D {
                 lo[c] = lo[c].min(p[c]);
                 hi[c] = hi[c].max(p[c]);
@@ -72,7 +77,7 @@ impl<const D: usize> Sampler<D> {
         }
         let size = (0..D).map(|c| hi[c] - lo[c]).fold(0.0, f64::max);
         let pad = 1e-9 * size.max(f64::MIN_POSITIVE);
-        let boxes: Vec<[[f64; D]; 2]> = x
+        let boxes: Vec<[[f64; D]; 2]> = outline
             .chunks(nn)
             .map(|e| {
                 let mut b = [[f64::INFINITY; D], [f64::NEG_INFINITY; D]];

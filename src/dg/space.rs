@@ -14,7 +14,7 @@
 //! `u[e * nodes_per_element + i]`, with the tensor ordering of
 //! [`crate::basis::TensorIndex`] inside an element.
 
-use super::{DgError, DgOperators, Parallelism};
+use super::{DgError, DgOperators, NodeSet, Parallelism};
 use crate::basis::TensorIndex;
 use crate::mesh::{FaceLink, MeshGeometry, UnstructuredMesh};
 use serde::{Deserialize, Serialize};
@@ -26,11 +26,15 @@ pub struct DgParams {
     pub degree: usize,
     /// Serial or parallel evaluation of the operators on this space.
     pub parallelism: Parallelism,
+    /// The collocation nodes (default Gauss–Lobatto; a scene that names
+    /// none gets them).
+    #[serde(default)]
+    pub nodes: NodeSet,
 }
 
 impl Default for DgParams {
     fn default() -> Self {
-        Self { degree: 3, parallelism: Parallelism::Rayon }
+        Self { degree: 3, parallelism: Parallelism::Rayon, nodes: NodeSet::GaussLobatto }
     }
 }
 
@@ -70,11 +74,16 @@ pub struct DgSpace<const D: usize> {
     pub(crate) inv_jacobian: Vec<f64>,
     pub(crate) n_elements: usize,
     pub(crate) n_interior: usize,
-    /// Per interior face: the global volume node index of face node `k`
-    /// (side-0 ordering) on side `s` at `face_nodes[(2 * i + s) * fl + k]`.
+    /// Per interior face: where the state of face node `k` (side-0
+    /// ordering) on side `s` is read, at `face_nodes[(2 * i + s) * fl + k]`:
+    /// the global volume node index, or with [`Self::traced`] the index
+    /// `(e * 2D + f) * fl + k'` into the element traces.
     pub(crate) face_nodes: Vec<u32>,
-    /// Per boundary face node: global volume node index.
+    /// Per boundary face node: where its interior state is read (as `face_nodes`).
     pub(crate) boundary_nodes: Vec<u32>,
+    /// Whether face states are interpolated traces (Gauss–Legendre nodes of
+    /// degree ≥ 1), not volume nodes.
+    pub(crate) traced: bool,
     /// Per boundary face: the index of its tag in `boundary_tags`.
     pub(crate) boundary_tag: Vec<u32>,
     /// Per element and local face, per face node (element ordering): the
@@ -97,7 +106,7 @@ impl<const D: usize> DgSpace<D> {
     /// [`super::MAX_DEGREE`] or an element whose Jacobian is not positive at
     /// some node.
     pub fn new(mesh: &UnstructuredMesh<D>, params: DgParams) -> Result<Self, DgError> {
-        let ops = DgOperators::new(params.degree)?;
+        let ops = DgOperators::with_nodes(params.degree, params.nodes)?;
         let n = ops.n();
         let tensor = TensorIndex::<D>::new(n);
         let geometry = MeshGeometry::new(mesh, &ops.nodes, &ops.d)?;
@@ -106,19 +115,25 @@ impl<const D: usize> DgSpace<D> {
         let faces = mesh.interior_faces();
         let n_interior = faces.len();
         let local_face_node = |f: usize, k: usize| tensor.face_to_volume(f / 2, f % 2, k);
+        // Where a face state is read: the volume node on LGL nodes, else the
+        // element's interpolated trace (element-major, local face, face node).
+        let traced = !ops.faces_are_nodes();
+        let face_state = |e: usize, f: usize, k: usize| {
+            if traced { (e * 2 * D + f) * fl + k } else { e * nn + local_face_node(f, k) }
+        };
         let mut face_nodes = vec![0u32; 2 * n_interior * fl];
         for (i, fc) in faces.iter().enumerate() {
             for k in 0..fl {
                 let k1 = fc.orientation.map_node(k, n, D - 1);
-                face_nodes[2 * i * fl + k] = (fc.elements[0] * nn + local_face_node(fc.local[0], k)) as u32;
-                face_nodes[(2 * i + 1) * fl + k] = (fc.elements[1] * nn + local_face_node(fc.local[1], k1)) as u32;
+                face_nodes[2 * i * fl + k] = face_state(fc.elements[0], fc.local[0], k) as u32;
+                face_nodes[(2 * i + 1) * fl + k] = face_state(fc.elements[1], fc.local[1], k1) as u32;
             }
         }
         let bfaces = mesh.boundary_faces();
         let mut boundary_nodes = Vec::with_capacity(bfaces.len() * fl);
         for bf in bfaces {
             for k in 0..fl {
-                boundary_nodes.push((bf.element * nn + local_face_node(bf.local, k)) as u32);
+                boundary_nodes.push(face_state(bf.element, bf.local, k) as u32);
             }
         }
         let boundary_tag = bfaces.iter().map(|b| b.tag as u32).collect();
@@ -159,6 +174,7 @@ impl<const D: usize> DgSpace<D> {
             n_interior,
             face_nodes,
             boundary_nodes,
+            traced,
             boundary_tag,
             gather,
             gather_sign,
@@ -200,6 +216,41 @@ impl<const D: usize> DgSpace<D> {
     /// (the Rusanov subcell blend).
     pub fn is_affine(&self, element: usize) -> bool {
         self.affine.get(element).copied().unwrap_or(false)
+    }
+
+    /// The collocation nodes of the space.
+    pub fn node_set(&self) -> NodeSet {
+        self.ops.node_set
+    }
+
+    /// Whether face states are interpolated from the volume nodes
+    /// (Gauss–Legendre nodes at degree ≥ 1) rather than read at nodes.
+    pub fn interpolates_faces(&self) -> bool {
+        self.traced
+    }
+
+    /// Face traces per element, $2D\,(N+1)^{D-1}$ of them: the length of an
+    /// operator's trace buffer on a space that [interpolates its
+    /// faces](Self::interpolates_faces).
+    pub(crate) fn n_traces(&self) -> usize {
+        self.n_elements * 2 * D * self.tensor.face_len()
+    }
+
+    /// An error naming `what` unless the faces carry nodes (Gauss–Lobatto,
+    /// or degree 0): the parts of the library that read face states at
+    /// volume nodes refuse a Gauss–Legendre space with it.
+    pub(crate) fn require_face_nodes(&self, what: &str) -> Result<(), DgError> {
+        if self.traced {
+            Err(DgError::InvalidParameter {
+                field: "nodes",
+                reason: format!(
+                    "{what} needs Gauss-Lobatto nodes (faces that carry nodes); this space has {} nodes at degree {}",
+                    self.ops.node_set, self.ops.degree
+                ),
+            })
+        } else {
+            Ok(())
+        }
     }
 
     /// The reference operators.
@@ -282,14 +333,18 @@ impl<const D: usize> DgSpace<D> {
     }
 
     /// A fingerprint of the space for a solution of `n_variables` variables
-    /// (dimension, variables, degree, element count and every node
-    /// coordinate, FNV-1a hashed): a checkpoint written on one space is
+    /// (dimension, variables, degree, element count, the node set if it is
+    /// Gauss–Legendre, and every node coordinate, FNV-1a hashed): a checkpoint written on one space is
     /// refused by another ([`crate::io::checkpoint::Checkpoint::expect`]).
     pub fn fingerprint(&self, n_variables: usize) -> u64 {
         use crate::io::checkpoint::{FNV_OFFSET, fnv1a};
         let mut h = FNV_OFFSET;
         for v in [D as u64, n_variables as u64, self.ops.degree as u64, self.n_elements as u64] {
             h = fnv1a(h, &v.to_le_bytes());
+        }
+        if self.traced {
+            // Gauss-Legendre: a tag of its own (LGL fingerprints unchanged).
+            h = fnv1a(h, b"gauss-legendre");
         }
         self.geometry.x.iter().flatten().fold(h, |h, c| fnv1a(h, &c.to_le_bytes()))
     }
@@ -405,10 +460,11 @@ impl<const D: usize> DgSpace<D> {
         Ok(())
     }
 
-    /// Nodes, elements, degree, interior faces, boundary faces and tags: an
+    /// Nodes, elements, degree, interior faces, boundary faces, tags and
+    /// whether faces are interpolated: an
     /// operator built on one space checks that it is applied on one of the
     /// same shape (its tables index the operator's buffers).
-    pub(crate) fn shape(&self) -> [usize; 6] {
+    pub(crate) fn shape(&self) -> [usize; 7] {
         [
             self.n_nodes(),
             self.n_elements(),
@@ -416,6 +472,7 @@ impl<const D: usize> DgSpace<D> {
             self.n_interior_faces(),
             self.n_boundary_faces(),
             self.boundary_tags().len(),
+            self.traced as usize,
         ]
     }
 }

@@ -114,6 +114,16 @@ pub trait VolumeIntegral<const D: usize, const NV: usize, L: ConservationLaw<D, 
         PrePassFrequency::EveryStage
     }
 
+    /// Whether the volume term is right on Gauss–Legendre nodes, where the
+    /// faces are interpolated ([`super::NodeSet::GaussLegendre`]). Default
+    /// `false` (the operator then refuses such a space); the weak form says
+    /// `true`. Flux differencing does not: its summation-by-parts form
+    /// $2D - \operatorname{diag}(B)/w$ holds only on nodes that contain the
+    /// faces.
+    fn supports_gauss_legendre(&self) -> bool {
+        false
+    }
+
     /// The matrix $\hat D$ (row-major, $(N+1)^2$) if the volume term is
     /// $V^d_i = \sum_m \hat D_{im}\tilde{\mathbf F}^d_m$ of the nodal
     /// contravariant fluxes along every direction (the weak form), so a
@@ -152,6 +162,10 @@ pub trait VolumeIntegral<const D: usize, const NV: usize, L: ConservationLaw<D, 
 pub struct WeakForm;
 
 impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> VolumeIntegral<D, NV, L> for WeakForm {
+    fn supports_gauss_legendre(&self) -> bool {
+        true
+    }
+
     #[inline(always)]
     fn nodal_flux_matrix<'a>(&self, op: &'a DgOperators) -> Option<&'a [f64]> {
         Some(&op.d_weak)

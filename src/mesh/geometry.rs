@@ -14,7 +14,14 @@
 //!
 //! because discrete derivatives in different directions commute. Face normals
 //! are $\pm J\mathbf a^d$ at the face nodes, which depend only on the face's own
-//! geometry, so both sides of a conforming face agree.
+//! geometry, so both sides of a conforming face agree. On nodes without the
+//! end points (Gauss–Legendre) the face points are the tensor nodes of the
+//! face at $\xi_d = \pm 1$, and $J\mathbf a^d$ and $\mathbf x$ there are the
+//! interpolants of the volume values along the line normal to the face,
+//! $\sum_j \ell_j(\pm 1)\,(J\mathbf a^d)_j$: the traces the weak form's
+//! summation by parts needs for free-stream preservation, exact (so both
+//! sides agree) where the element map has degree $\le N$, as every
+//! multilinear element at $N \ge 1$.
 //!
 //! Reference: D. A. Kopriva, *Metric identities and the discontinuous spectral
 //! element method on curvilinear meshes*, J. Sci. Comput. 26 (2006) 301–327.
@@ -39,6 +46,8 @@ pub fn determinant<const D: usize>(a: &[[f64; D]; D]) -> f64 {
 pub struct MeshGeometry<const D: usize> {
     /// Nodes per direction.
     pub(crate) n: usize,
+    /// The reference nodes of one direction.
+    pub(crate) nodes: Vec<f64>,
     /// Physical node coordinates, element-major.
     pub(crate) x: Vec<[f64; D]>,
     /// Jacobian $J$ per node.
@@ -59,6 +68,30 @@ pub struct MeshGeometry<const D: usize> {
     /// (element-major), for output of the cells; empty at degree ≥ 1, where
     /// the nodes include the corners.
     pub(crate) corners: Vec<[f64; D]>,
+}
+
+/// $\ell_j(\xi)$ for every node $j$ of `nodes` (product form; distinct nodes).
+pub(crate) fn lagrange_at(nodes: &[f64], xi: f64) -> Vec<f64> {
+    (0..nodes.len())
+        .map(|j| (0..nodes.len()).filter(|&k| k != j).map(|k| (xi - nodes[k]) / (nodes[j] - nodes[k])).product())
+        .collect()
+}
+
+/// Applies the one-dimensional matrix `m` ($n \times n$) along every
+/// direction of one element's nodal values `f`, in place.
+fn interpolate_tensor<const D: usize>(t: &TensorIndex<D>, n: usize, m: &DenseMatrix, f: &mut [f64]) {
+    let mut line = vec![0.0; n];
+    for dir in 0..D {
+        let s = t.stride(dir);
+        for start in (0..t.len()).filter(|l| t.multi(*l)[dir] == 0) {
+            for (i, v) in line.iter_mut().enumerate() {
+                *v = (0..n).map(|j| m.get(i, j) * f[start + j * s]).sum();
+            }
+            for (i, v) in line.iter().enumerate() {
+                f[start + i * s] = *v;
+            }
+        }
+    }
 }
 
 /// `out = D_dir applied to f` on one element's nodal values.
@@ -123,9 +156,9 @@ impl<const D: usize> MeshGeometry<D> {
         &self.corners
     }
 
-    /// Geometry at the tensor product of `nodes` (ascending, containing ±1
-    /// for face data to be meaningful), with `dmat` their differentiation
-    /// matrix.
+    /// Geometry at the tensor product of `nodes` (ascending, in $[-1, 1]$),
+    /// with `dmat` their differentiation matrix; face data at the nodes
+    /// $\pm 1$ or interpolated there (module documentation).
     pub fn new(mesh: &UnstructuredMesh<D>, nodes: &[f64], dmat: &DenseMatrix) -> Result<Self, MeshError> {
         let t = TensorIndex::<D>::new(nodes.len());
         let (nn, ne) = (t.len(), mesh.n_elements());
@@ -221,13 +254,59 @@ impl<const D: usize> MeshGeometry<D> {
             }
         }
         let fl = t.face_len();
+        let ends_are_nodes = nodes.len() == 1 || (nodes[0] == -1.0 && nodes[nodes.len() - 1] == 1.0);
+        if !ends_are_nodes && D > 1 {
+            // Nodes without the faces: the metric terms of the same degree on
+            // Gauss-Lobatto nodes, interpolated. They form one polynomial of
+            // degree N per direction that is divergence free (it vanishes at
+            // every Lobatto node), so the identities hold for the derivative
+            // on these nodes too; and its normal component on a face depends
+            // on the face's geometry only, so both sides of a face agree. The
+            // curl form on these nodes directly would not (3-D at N = 1: 3e-3).
+            let n = nodes.len();
+            if let Ok(rule) = crate::quadrature::gauss_lobatto(n) {
+                let basis = crate::basis::LagrangeBasis::new(&rule.nodes).map_err(|_| MeshError::InvalidParameter {
+                    field: "nodes",
+                    reason: "repeated Gauss-Lobatto nodes".into(),
+                })?;
+                let closed = Self::new(mesh, &rule.nodes, &basis.differentiation_matrix())?;
+                let m = basis.interpolation_matrix(nodes);
+                let mut f = vec![0.0; nn];
+                for e in 0..ne {
+                    for i in 0..D {
+                        for c in 0..D {
+                            for (l, v) in f.iter_mut().enumerate() {
+                                *v = closed.metric[e * nn + l][i][c];
+                            }
+                            interpolate_tensor(&t, n, &m, &mut f);
+                            for (l, v) in f.iter().enumerate() {
+                                metric[e * nn + l][i][c] = *v;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        let trace = [lagrange_at(nodes, -1.0), lagrange_at(nodes, 1.0)];
         let face_normal = |e: usize, f: usize, k: usize| -> ([f64; D], f64, [f64; D]) {
             let (d, s) = (f / 2, f % 2);
             let node = e * nn + t.face_to_volume(d, s, k);
             let sign = if s == 1 { 1.0 } else { -1.0 };
-            let v: [f64; D] = std::array::from_fn(|c| sign * metric[node][d][c]);
+            let (ja, p) = if ends_are_nodes {
+                (metric[node][d], x[node])
+            } else {
+                // Along the line through the face node, direction d.
+                let (first, stride) = (e * nn + t.face_to_volume(d, 0, k), t.stride(d));
+                let at = |j: usize| first + j * stride;
+                let l = &trace[s];
+                (
+                    std::array::from_fn(|c| (0..nodes.len()).map(|j| l[j] * metric[at(j)][d][c]).sum()),
+                    std::array::from_fn(|c| (0..nodes.len()).map(|j| l[j] * x[at(j)][c]).sum()),
+                )
+            };
+            let v: [f64; D] = std::array::from_fn(|c| sign * ja[c]);
             let len = v.iter().map(|a| a * a).sum::<f64>().sqrt();
-            (v.map(|a| a / len), len, x[node])
+            (v.map(|a| a / len), len, p)
         };
         let mut interior_normal = Vec::with_capacity(mesh.interior_faces().len() * fl);
         let mut interior_scale = Vec::with_capacity(mesh.interior_faces().len() * fl);
@@ -282,6 +361,7 @@ impl<const D: usize> MeshGeometry<D> {
         }
         Ok(Self {
             n: nodes.len(),
+            nodes: nodes.to_vec(),
             x,
             jacobian,
             metric,
@@ -320,9 +400,13 @@ impl<const D: usize> MeshGeometry<D> {
     }
 
     /// Largest mismatch between the normal and surface Jacobian computed from
-    /// side 0 and (negated) from side 1 of every interior face.
+    /// side 0 and (negated) from side 1 of every interior face, for the
+    /// interpolated to the faces where the nodes do not contain them.
     pub fn face_normal_mismatch(&self, mesh: &UnstructuredMesh<D>) -> f64 {
+        let nodes = &self.nodes;
         let t = TensorIndex::<D>::new(self.n);
+        let ends_are_nodes = nodes.len() == 1 || (nodes[0] == -1.0 && nodes[nodes.len() - 1] == 1.0);
+        let trace = [lagrange_at(nodes, -1.0), lagrange_at(nodes, 1.0)];
         let (nn, fl) = (t.len(), t.face_len());
         let mut worst: f64 = 0.0;
         for (i, fc) in mesh.interior_faces().iter().enumerate() {
@@ -331,7 +415,14 @@ impl<const D: usize> MeshGeometry<D> {
             for k in 0..fl {
                 let k1 = fc.orientation.map_node(k, self.n, D - 1);
                 let node = fc.elements[1] * nn + t.face_to_volume(d1, s1, k1);
-                let v1 = self.metric[node][d1].map(|a| -sign * a);
+                let v1 = if ends_are_nodes {
+                    self.metric[node][d1].map(|a| -sign * a)
+                } else {
+                    let (first, stride) = (fc.elements[1] * nn + t.face_to_volume(d1, 0, k1), t.stride(d1));
+                    std::array::from_fn(|c| {
+                        -sign * (0..self.n).map(|j| trace[s1][j] * self.metric[first + j * stride][d1][c]).sum::<f64>()
+                    })
+                };
                 let s0 = self.interior_scale[i * fl + k];
                 for c in 0..D {
                     worst = worst.max((v1[c] - s0 * self.interior_normal[i * fl + k][c]).abs());

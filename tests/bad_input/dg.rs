@@ -16,9 +16,15 @@ type EulerDg = Dg<2, 4, Euler<2>, Hllc, WeakForm>;
 fn euler(cells: usize, parallelism: Parallelism) -> (EulerDg, Vec<[f64; 4]>) {
     let law = Euler::<2>::new(IdealGas::AIR);
     let mesh = CartesianMesh::<2>::cube(0.0, 1.0, cells, true).build().unwrap();
-    let dg =
-        Dg::new(&mesh, law, Hllc::default(), WeakForm, BoundaryConditions::new(), DgParams { degree: 2, parallelism })
-            .unwrap();
+    let dg = Dg::new(
+        &mesh,
+        law,
+        Hllc::default(),
+        WeakForm,
+        BoundaryConditions::new(),
+        DgParams { degree: 2, parallelism, ..Default::default() },
+    )
+    .unwrap();
     let u = dg.project(|x| {
         law.conservative(&Primitive { density: 1.2 + 0.1 * x[0], velocity: [30.0, -20.0], pressure: 1e5 })
     });

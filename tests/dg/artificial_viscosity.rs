@@ -141,7 +141,7 @@ fn the_sensor_is_the_highest_mode_share_and_the_viscosity_its_ramp() {
 fn the_viscosity_is_continuous_and_bounded_by_the_element_values() {
     let mesh = perturbed_square(6);
     for par in [Parallelism::Serial, Parallelism::Rayon] {
-        let space = DgSpace::new(&mesh, DgParams { degree: 3, parallelism: par }).unwrap();
+        let space = DgSpace::new(&mesh, DgParams { degree: 3, parallelism: par, ..Default::default() }).unwrap();
         let av = av2(&space, PerssonPeraire::new(Density));
         let u = space.project(bubble);
         let f = av.fields(&space, &u, 0.0).unwrap();
@@ -181,7 +181,9 @@ fn a_constant_viscosity_is_the_advection_diffusion_operator() {
     let g = |x: &[f64; 2], _t: f64| [(6.0 * x[0]).sin() * (4.0 * x[1]).cos() + x[0] * x[1]];
     for (mesh, bounded) in [(perturbed_square(4), false), (bounded_square(4), true)] {
         for scheme in [ViscousScheme::Br1, ViscousScheme::Ldg] {
-            let space = DgSpace::new(&mesh, DgParams { degree: 4, parallelism: Parallelism::Serial }).unwrap();
+            let space =
+                DgSpace::new(&mesh, DgParams { degree: 4, parallelism: Parallelism::Serial, ..Default::default() })
+                    .unwrap();
             let law = LinearAdvection::new([1.0, -0.5]);
             let bcs = || BoundaryConditions::new().with_all(mesh.boundary_tags(), || Dirichlet(g));
             let mut av =
@@ -254,7 +256,8 @@ impl ViscositySensor<1, 1, LinearAdvection<1>> for MeanState {
 #[test]
 fn a_varying_viscosity_gives_the_exact_divergence_of_a_polynomial_flux() {
     let mesh = CartesianMesh::<1>::new([0.5], [1.5], [6], [false]).build().unwrap();
-    let space = DgSpace::new(&mesh, DgParams { degree: 3, parallelism: Parallelism::Serial }).unwrap();
+    let space =
+        DgSpace::new(&mesh, DgParams { degree: 3, parallelism: Parallelism::Serial, ..Default::default() }).unwrap();
     let exact = |x: &[f64; 1], _t: f64| [x[0] * x[0]];
     let u = space.project(|x| exact(x, 0.0));
     let nn = space.nodes_per_element();

@@ -22,7 +22,7 @@ fn scratch(name: &str) -> PathBuf {
 fn setup(cells: usize) -> (EulerDg, Vec<[f64; 4]>) {
     let law = Euler::<2>::new(IdealGas::AIR);
     let mesh = CartesianMesh::<2>::cube(0.0, 1.0, cells, true).build().unwrap();
-    let params = DgParams { degree: 3, parallelism: Parallelism::Rayon };
+    let params = DgParams { degree: 3, parallelism: Parallelism::Rayon, ..Default::default() };
     let dg = Dg::new(&mesh, law, Hllc::default(), WeakForm, BoundaryConditions::new(), params).unwrap();
     let u = dg.project(|x| {
         let s = (2.0 * std::f64::consts::PI * (x[0] + x[1])).sin();

@@ -42,7 +42,8 @@ fn boundary_node_areas_sum_to_the_boundary_size() {
     assert!(matches!(f.total("x-"), Err(DgError::UnknownBoundaryTag { .. })));
     assert!(matches!(f.points_of("nowhere"), Err(DgError::UnknownBoundaryTag { .. })));
     let m = CartesianMesh::<3>::new([0.0; 3], [1.0, 2.0, 3.0], [2, 2, 2], [false; 3]).build().unwrap();
-    let space = DgSpace::new(&m, DgParams { degree: 2, parallelism: Parallelism::Serial }).unwrap();
+    let space =
+        DgSpace::new(&m, DgParams { degree: 2, parallelism: Parallelism::Serial, ..Default::default() }).unwrap();
     let zero = vec![[0.0; 1]; space.n_boundary_faces() * space.nodes_per_face()];
     let f = BoundaryFluxes::from_scaled(&space, &zero).unwrap();
     for (tag, expected) in [("x-", 6.0), ("y+", 3.0), ("z-", 2.0)] {
@@ -102,7 +103,8 @@ fn boundary_fluxes_balance_the_change_of_the_totals() {
     let m = CartesianMesh::<3>::new([0.0; 3], [1.0, 0.5, 0.5], [3, 2, 2], [false, true, true]).build().unwrap();
     let mut m = m;
     m.perturb(0.15, 3).unwrap();
-    let space = DgSpace::new(&m, DgParams { degree: 2, parallelism: Parallelism::Serial }).unwrap();
+    let space =
+        DgSpace::new(&m, DgParams { degree: 2, parallelism: Parallelism::Serial, ..Default::default() }).unwrap();
     let euler = Euler::<3>::new(IdealGas::AIR);
     let stream = move |x: &[f64; 3]| -> [f64; 5] {
         euler.conservative(&Primitive {
@@ -161,7 +163,8 @@ fn wall_stress_and_heat_flux_are_exact_on_couette_flow() {
 #[test]
 fn mass_flux_of_a_uniform_stream() {
     let m = CartesianMesh::<2>::new([0.0, 0.0], [1.0, 0.5], [4, 2], [false, true]).build().unwrap();
-    let space = DgSpace::new(&m, DgParams { degree: 3, parallelism: Parallelism::Serial }).unwrap();
+    let space =
+        DgSpace::new(&m, DgParams { degree: 3, parallelism: Parallelism::Serial, ..Default::default() }).unwrap();
     let euler = Euler::<2>::new(IdealGas::AIR);
     let s = prim(1.2, [100.0, 0.0], 1e5);
     let bcs = BoundaryConditions::new()
@@ -278,7 +281,8 @@ fn flow_fields_follow_their_formulas() {
         },
     ];
     let m = CartesianMesh::<2>::new([0.0, 0.0], [1.0, 1.0], [4, 4], [false, false]).build().unwrap();
-    let space = DgSpace::new(&m, DgParams { degree: 2, parallelism: Parallelism::Serial }).unwrap();
+    let space =
+        DgSpace::new(&m, DgParams { degree: 2, parallelism: Parallelism::Serial, ..Default::default() }).unwrap();
     let ns = NavierStokes::<2, _>::new(IdealGas::AIR, PR, Keyes::AIR).unwrap();
     let length = 2e-3;
     let mut dominant = [0usize; 3];
@@ -357,7 +361,7 @@ fn flow_fields_follow_their_formulas() {
         FlowFields::compute(&space, &ns, partial, &u, 0.0, length),
         Err(DgError::MissingBoundaryCondition { .. })
     ));
-    let fv = DgSpace::new(&m, DgParams { degree: 0, parallelism: Parallelism::Serial }).unwrap();
+    let fv = DgSpace::new(&m, DgParams { degree: 0, parallelism: Parallelism::Serial, ..Default::default() }).unwrap();
     let u0 = fv.project(|x| case.state(x));
     assert!(matches!(
         FlowFields::compute(&fv, &ns, bcs, &u0, 0.0, length),

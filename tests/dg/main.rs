@@ -6,6 +6,7 @@
 mod artificial_viscosity;
 mod checkpoint;
 mod diagnostics;
+mod gauss_legendre;
 mod hartmann_viscosity;
 mod navier_stokes;
 mod parabolic;

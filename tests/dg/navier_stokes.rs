@@ -401,7 +401,7 @@ pub(super) fn couette_semi_on(
     degree: usize,
     scheme: ViscousScheme,
 ) -> (CouetteSemi, Vec<[f64; 4]>) {
-    let space = DgSpace::new(m, DgParams { degree, parallelism: Parallelism::Serial }).unwrap();
+    let space = DgSpace::new(m, DgParams { degree, parallelism: Parallelism::Serial, ..Default::default() }).unwrap();
     let ns = NavierStokes::<2, _>::new(IdealGas::AIR, PR, ConstantViscosity(MU)).unwrap();
     let euler = *ns.euler();
     let bcs = BoundaryConditions::new()
@@ -430,7 +430,7 @@ fn poiseuille(x: &[f64; 2]) -> [f64; 4] {
 /// |du/dt| per variable.
 fn poiseuille_residual(degree: usize, scheme: ViscousScheme) -> [f64; 4] {
     let m = CartesianMesh::<2>::new([0.0, -0.5 * H], [2.0 * H, 0.5 * H], [2, 4], [true, false]).build().unwrap();
-    let space = DgSpace::new(&m, DgParams { degree, parallelism: Parallelism::Serial }).unwrap();
+    let space = DgSpace::new(&m, DgParams { degree, parallelism: Parallelism::Serial, ..Default::default() }).unwrap();
     let ns = NavierStokes::<2, _>::new(IdealGas::AIR, PR, ConstantViscosity(MU)).unwrap();
     let euler = *ns.euler();
     let wall = NoSlipWall::isothermal(euler, T0).unwrap();
@@ -512,7 +512,8 @@ fn extreme_states_run_without_nan_or_panic() {
     let mut steps = Vec::new();
     for size in [1e-7, 1e-4, 1e-1, 10.0, 1e3] {
         let m = CartesianMesh::<2>::new([0.0, 0.0], [4.0 * size, 4.0 * size], [4, 4], [true, true]).build().unwrap();
-        let space = DgSpace::new(&m, DgParams { degree: 3, parallelism: Parallelism::Serial }).unwrap();
+        let space =
+            DgSpace::new(&m, DgParams { degree: 3, parallelism: Parallelism::Serial, ..Default::default() }).unwrap();
         let none = BoundaryConditions::<2, 4>::new();
         let hyp = HyperbolicOperator::new(&space, euler, Hllc::default(), WeakForm, none.clone()).unwrap();
         let par = ParabolicOperator::new(&space, ns, ViscousScheme::Ldg, none).unwrap();

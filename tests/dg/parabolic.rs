@@ -31,7 +31,7 @@ fn mesh(n: usize, periodic: bool) -> UnstructuredMesh<2> {
 /// from the exact solution on a bounded mesh).
 fn l2_error(a: [f64; 2], n: usize, degree: usize, scheme: ViscousScheme, periodic: bool) -> f64 {
     let m = mesh(n, periodic);
-    let space = DgSpace::new(&m, DgParams { degree, parallelism: Parallelism::Serial }).unwrap();
+    let space = DgSpace::new(&m, DgParams { degree, parallelism: Parallelism::Serial, ..Default::default() }).unwrap();
     let law = AdvectionDiffusion::new(a, NU).unwrap();
     let bcs = if periodic {
         BoundaryConditions::new()
@@ -117,7 +117,8 @@ fn advection_diffusion_with_dirichlet_boundaries_converges() {
 fn constant_state_has_zero_viscous_term() {
     let mut m = mesh(4, false);
     m.perturb(0.2, 7).unwrap();
-    let space = DgSpace::new(&m, DgParams { degree: 3, parallelism: Parallelism::Rayon }).unwrap();
+    let space =
+        DgSpace::new(&m, DgParams { degree: 3, parallelism: Parallelism::Rayon, ..Default::default() }).unwrap();
     let law = AdvectionDiffusion::new(A, 1.0).unwrap();
     let bcs = BoundaryConditions::new().with_all(m.boundary_tags(), || Dirichlet(|_: &[f64; 2], _| [2.5]));
     let mut par = ParabolicOperator::new(&space, law, ViscousScheme::Br1, bcs).unwrap();
@@ -135,10 +136,10 @@ fn constant_state_has_zero_viscous_term() {
 fn degree_zero_and_mismatched_sizes_are_refused() {
     let law = AdvectionDiffusion::new(A, NU).unwrap();
     let m = mesh(4, true);
-    let s0 = DgSpace::new(&m, DgParams { degree: 0, parallelism: Parallelism::Serial }).unwrap();
+    let s0 = DgSpace::new(&m, DgParams { degree: 0, parallelism: Parallelism::Serial, ..Default::default() }).unwrap();
     let err = ParabolicOperator::new(&s0, law, ViscousScheme::Br1, BoundaryConditions::new()).err().unwrap();
     assert!(matches!(err, DgError::InvalidParameter { field: "degree", .. }), "{err}");
-    let s2 = DgSpace::new(&m, DgParams { degree: 2, parallelism: Parallelism::Serial }).unwrap();
+    let s2 = DgSpace::new(&m, DgParams { degree: 2, parallelism: Parallelism::Serial, ..Default::default() }).unwrap();
     let mut par = ParabolicOperator::new(&s2, law, ViscousScheme::Br1, BoundaryConditions::new()).unwrap();
     let u = s2.project(|x| exact(A, x, 0.0));
     let mut du = vec![[0.0]; u.len() - 1];
@@ -146,7 +147,7 @@ fn degree_zero_and_mismatched_sizes_are_refused() {
         par.apply(&s2, &u, 0.0, &mut du, Accumulate::Overwrite),
         Err(DgError::SizeMismatch { what: "du", .. })
     ));
-    let s3 = DgSpace::new(&m, DgParams { degree: 3, parallelism: Parallelism::Serial }).unwrap();
+    let s3 = DgSpace::new(&m, DgParams { degree: 3, parallelism: Parallelism::Serial, ..Default::default() }).unwrap();
     let u3 = s3.project(|x| exact(A, x, 0.0));
     let mut du3 = vec![[0.0]; u3.len()];
     assert!(par.apply(&s3, &u3, 0.0, &mut du3, Accumulate::Overwrite).is_err());
@@ -161,7 +162,8 @@ fn degree_zero_and_mismatched_sizes_are_refused() {
 fn viscous_step_limit_and_element_steps() {
     let law = AdvectionDiffusion::new(A, NU).unwrap();
     let m = mesh(8, true);
-    let space = DgSpace::new(&m, DgParams { degree: 3, parallelism: Parallelism::Serial }).unwrap();
+    let space =
+        DgSpace::new(&m, DgParams { degree: 3, parallelism: Parallelism::Serial, ..Default::default() }).unwrap();
     let par = ParabolicOperator::new(&space, law, ViscousScheme::Br1, BoundaryConditions::new()).unwrap();
     let u = space.project(|x| exact(A, x, 0.0));
     let dt = par.max_dt(&space, &u, 0.0, 0.7).unwrap();
@@ -183,7 +185,7 @@ fn serial_and_parallel_agree() {
     let bcs = BoundaryConditions::new().with_all(m.boundary_tags(), || Dirichlet(|x: &[f64; 2], t| exact(A, x, t)));
     let mut out = Vec::new();
     for p in [Parallelism::Serial, Parallelism::Rayon] {
-        let space = DgSpace::new(&m, DgParams { degree: 4, parallelism: p }).unwrap();
+        let space = DgSpace::new(&m, DgParams { degree: 4, parallelism: p, ..Default::default() }).unwrap();
         let mut par = ParabolicOperator::new(&space, law, ViscousScheme::Ldg, bcs.clone()).unwrap();
         let u = space.project(|x| exact(A, x, 0.1));
         let mut du = vec![[0.0]; u.len()];
@@ -212,7 +214,9 @@ fn ldg_boundary_penalty_is_the_jump_over_the_normal_thickness() {
         let nn1 = (degree * (degree + 1)) as f64;
         for delta in [0.0, 1e-3] {
             for scheme in [ViscousScheme::Br1, ViscousScheme::Ldg] {
-                let space = DgSpace::new(&m, DgParams { degree, parallelism: Parallelism::Serial }).unwrap();
+                let space =
+                    DgSpace::new(&m, DgParams { degree, parallelism: Parallelism::Serial, ..Default::default() })
+                        .unwrap();
                 let law = AdvectionDiffusion::new([0.0, 0.0], k).unwrap();
                 let exact = move |x: &[f64; 2]| alpha + beta * x[0] + gamma * x[1];
                 let bcs = BoundaryConditions::new()

@@ -31,7 +31,7 @@ fn initial(x: &[f64; 2]) -> [f64; 1] {
 /// operator for 3a to round-off; the summed step limit is the smaller one.
 #[test]
 fn added_operators_sum() {
-    let params = DgParams { degree: 3, parallelism: Parallelism::Serial };
+    let params = DgParams { degree: 3, parallelism: Parallelism::Serial, ..Default::default() };
     let mesh = square(4, true);
     let a = [1.0, 0.5];
     let space = DgSpace::new(&mesh, params).unwrap();
@@ -116,7 +116,7 @@ fn volume_pre_pass_caches_per_element_values_with_neighbours() {
     let mesh = square(5, false);
     let law = LinearAdvection::new([1.0, 0.5]);
     for par in [Parallelism::Serial, Parallelism::Rayon] {
-        let params = DgParams { degree: 2, parallelism: par };
+        let params = DgParams { degree: 2, parallelism: par, ..Default::default() };
         let bcs =
             || BoundaryConditions::new().with_all(mesh.boundary_tags(), || Dirichlet(|x: &[f64; 2], _| initial(x)));
         let mut plain = Dg::new(&mesh, law, Upwind, WeakForm, bcs(), params).unwrap();
@@ -149,7 +149,7 @@ fn volume_pre_pass_caches_per_element_values_with_neighbours() {
 #[test]
 fn stage_limiters_run_after_every_stage_and_can_fail() {
     let mesh = square(4, true);
-    let params = DgParams { degree: 2, parallelism: Parallelism::Serial };
+    let params = DgParams { degree: 2, parallelism: Parallelism::Serial, ..Default::default() };
     let law = LinearAdvection::new([1.0, 0.5]);
     let calls = std::sync::Arc::new(std::sync::atomic::AtomicUsize::new(0));
     let seen = calls.clone();
@@ -302,7 +302,7 @@ fn the_step_limit_is_the_smallest_and_spaces_must_match() {
 #[test]
 fn courant_driver_follows_the_stable_step() {
     let mesh = square(4, true);
-    let params = DgParams { degree: 3, parallelism: Parallelism::Serial };
+    let params = DgParams { degree: 3, parallelism: Parallelism::Serial, ..Default::default() };
     let law = LinearAdvection::new([1.0, 0.0]);
     let mut dg = Dg::new(&mesh, law, Upwind, WeakForm, BoundaryConditions::new(), params).unwrap();
     let u0 = dg.project(initial);
@@ -359,7 +359,7 @@ fn law_is_reachable_from_the_semidiscretization() {
 fn a_one_thread_pool_runs_the_serial_loops() {
     let mesh = square(6, true);
     let rhs = |parallelism: Parallelism| {
-        let params = DgParams { degree: 3, parallelism };
+        let params = DgParams { degree: 3, parallelism, ..Default::default() };
         let law = LinearAdvection::new([1.0, 0.5]);
         let mut dg = Dg::new(&mesh, law, Upwind, WeakForm, BoundaryConditions::new(), params).unwrap();
         let u = dg.project(initial);

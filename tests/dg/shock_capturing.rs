@@ -120,7 +120,7 @@ fn an_overflowing_indicator_names_its_first_node() {
     let mesh = CartesianMesh::<1>::cube(0.0, 1.0, 4, true).build().unwrap();
     let law = euler::<1>();
     let vol = SubcellBlending::new(WeakForm, Rusanov, HennemannGassner::new(DensityTimesPressure));
-    let params = DgParams { degree: 3, parallelism: Parallelism::Serial };
+    let params = DgParams { degree: 3, parallelism: Parallelism::Serial, ..Default::default() };
     let mut dg = Dg::new(&mesh, law, Rusanov, vol, BoundaryConditions::new(), params).unwrap();
     let mut u = dg.project(|_| state::<1, 3>(1.0, [0.0], 1e5));
     for node in [1, 3] {
@@ -432,7 +432,7 @@ fn assert_conserves(space: &DgSpace<2>, du: &[[f64; 4]], what: &str) {
 
 fn space1(degree: usize, parallelism: Parallelism) -> DgSpace<1> {
     let mesh = CartesianMesh::<1>::cube(0.0, 1.0, 3, false).build().unwrap();
-    DgSpace::new(&mesh, DgParams { degree, parallelism }).unwrap()
+    DgSpace::new(&mesh, DgParams { degree, parallelism, ..Default::default() }).unwrap()
 }
 
 fn mean(space: &DgSpace<1>, ue: &[[f64; 3]]) -> [f64; 3] {
@@ -586,7 +586,7 @@ proptest! {
     ) {
         let law = euler::<2>();
         let mesh = perturbed_square(2, false);
-        let space = DgSpace::new(&mesh, DgParams { degree: 2, parallelism: Parallelism::Serial }).unwrap();
+        let space = DgSpace::new(&mesh, DgParams { degree: 2, parallelism: Parallelism::Serial, ..Default::default() }).unwrap();
         let mut u = space.project(smooth2);
         for i in 0..9 {
             let (vx, vy) = (v[2 * i], v[2 * i + 1]);

@@ -273,7 +273,9 @@ fn flow_fields_are_written_next_to_the_solution() {
     use kinspray::gas::Sutherland;
     let euler = Euler::<2>::new(IdealGas::AIR);
     let m = CartesianMesh::<2>::new([0.0, 0.0], [1e-3, 1e-3], [2, 2], [false, false]).build().unwrap();
-    let space = DgSpace::new(&m, kinspray::dg::DgParams { degree: 2, parallelism: Parallelism::Serial }).unwrap();
+    let space =
+        DgSpace::new(&m, kinspray::dg::DgParams { degree: 2, parallelism: Parallelism::Serial, ..Default::default() })
+            .unwrap();
     let u: Vec<[f64; 4]> = space.project(|x| state(&euler, x));
     let ns = NavierStokes::<2, _>::new(IdealGas::AIR, 0.72, Sutherland::AIR).unwrap();
     let bcs = BoundaryConditions::new().with_all(space.boundary_tags(), || Extrapolation);
@@ -351,4 +353,50 @@ fn artificial_viscosity_is_an_output_field() {
         assert_eq!(values, &field.values.to_vec(), "{}", field.name);
     }
     assert!(f.viscosity.iter().any(|&v| v > 0.0) && f.viscosity.contains(&0.0));
+}
+
+/// Gauss–Legendre nodes: every element is written on its Gauss–Lobatto
+/// points (interpolated), so the sub-cells reach the faces and tile the
+/// domain, and a field of the degree is exact at every written point.
+#[test]
+fn gauss_legendre_elements_are_written_whole() {
+    use kinspray::dg::NodeSet;
+    let law = Euler::<2>::new(IdealGas::AIR);
+    let mut m = CartesianMesh::<2>::cube(0.0, 1.0, 3, false).build().unwrap();
+    m.perturb(0.2, 4).unwrap();
+    let params = DgParams { degree: 3, nodes: NodeSet::GaussLegendre, ..Default::default() };
+    let bcs = BoundaryConditions::<2, 4>::new().with_all(m.boundary_tags(), || kinspray::dg::Extrapolation);
+    let dg = Dg::new(&m, law, Hllc::default(), WeakForm, bcs, params).unwrap();
+    let f = |x: &[f64; 2]| 1.0 + x[0] - 0.5 * x[1] + 2.0 * x[0] * x[1] * x[1];
+    let u = dg.project(|x| law.conservative(&Primitive { density: f(x), velocity: [0.0, 0.0], pressure: 1e5 }));
+    let path = scratch("gauss_legendre.vtu");
+    dg.write_vtu(&path, &u, &[]).unwrap();
+    let g = read(&path);
+    assert_eq!(g.points.len(), 3 * dg.n_nodes());
+    let pts: Vec<[f64; 2]> = g.points.chunks(3).map(|p| [p[0], p[1]]).collect();
+    // The corners of the domain and of every element are written points.
+    for corner in [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]] {
+        assert!(pts.iter().any(|p| (p[0] - corner[0]).abs() + (p[1] - corner[1]).abs() < 1e-14), "{corner:?}");
+    }
+    let (_, rho) = &g.point[0];
+    for (p, r) in pts.iter().zip(rho) {
+        assert!((r - f(p)).abs() < 1e-12, "{p:?}: {r} vs {}", f(p));
+    }
+    // Sub-cell areas sum to the domain's (no gaps between elements).
+    let area: f64 = g
+        .offsets
+        .iter()
+        .scan(0usize, |start, &end| {
+            let c: Vec<[f64; 2]> = g.conn[*start..end as usize].iter().map(|&i| pts[i as usize]).collect();
+            *start = end as usize;
+            let s: f64 = (0..c.len())
+                .map(|k| {
+                    let (a, b) = (c[k], c[(k + 1) % c.len()]);
+                    a[0] * b[1] - a[1] * b[0]
+                })
+                .sum();
+            Some(0.5 * s)
+        })
+        .sum();
+    assert!((area - 1.0).abs() < 1e-12, "area {area}");
 }

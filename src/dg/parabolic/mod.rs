@@ -156,13 +156,15 @@ pub struct ParabolicOperator<const D: usize, const NV: usize, L> {
     /// A factor on the viscous flux and the diffusivity at every node (the
     /// artificial viscosity $\varepsilon_i$); empty means 1 everywhere.
     node_scale: Vec<f64>,
-    shape: [usize; 6],
+    shape: [usize; 7],
 }
 
 impl<const D: usize, const NV: usize, L: DiffusiveLaw<D, NV>> ParabolicOperator<D, NV, L> {
     /// The operator on `space` with `scheme`. Every boundary tag needs a
     /// condition in `bcs` (clone the hyperbolic operator's to share them);
-    /// degree 0 is refused (a single node per element has no gradient).
+    /// degree 0 is refused (a single node per element has no gradient), and
+    /// so is a space on Gauss–Legendre nodes (the operator reads face states
+    /// at nodes; not implemented there).
     pub fn new(
         space: &DgSpace<D>,
         law: L,
@@ -175,6 +177,7 @@ impl<const D: usize, const NV: usize, L: DiffusiveLaw<D, NV>> ParabolicOperator<
                 reason: "0 has no gradient inside an element: the viscous operator needs degree >= 1".into(),
             });
         }
+        space.require_face_nodes("the viscous (second-order) operator")?;
         let bcs = bcs.resolve(space.boundary_tags())?;
         let fl = space.nodes_per_face();
         let slots = (space.n_interior_faces() + space.n_boundary_faces()) * fl;

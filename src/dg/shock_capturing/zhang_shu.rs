@@ -337,6 +337,9 @@ impl<const D: usize, const NV: usize> StageLimiter<D, NV> for ZhangShuLimiter<D>
     /// Limits every element; the error of the first element (in order) whose
     /// mean is inadmissible. Records the bounds after limiting.
     fn limit(&mut self, space: &DgSpace<D>, u: &mut [[f64; NV]], t: f64) -> Result<(), DgError> {
+        // On Gauss-Legendre nodes positivity at the nodes does not bound the
+        // interpolated face states, which this limiter does not check.
+        space.require_face_nodes("the Zhang-Shu limiter")?;
         space.check_len("u", u.len())?;
         // NV = D + 2 is checked at compile time by `Euler::pressure`.
         let nn = space.nodes_per_element();

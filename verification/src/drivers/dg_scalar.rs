@@ -1,7 +1,9 @@
 //! DGSEM convergence for scalar laws: linear advection (exact solution) and
 //! Burgers' equation (manufactured solution with AD source terms).
 
-use kinspray::dg::{BoundaryConditions, Dg, DgError, DgParams, Dirichlet, FluxDifferencing, VolumeIntegral, WeakForm};
+use kinspray::dg::{
+    BoundaryConditions, Dg, DgError, DgParams, Dirichlet, FluxDifferencing, NodeSet, VolumeIntegral, WeakForm,
+};
 use kinspray::equations::{Burgers, ConservationLaw, LinearAdvection};
 use kinspray::mesh::{CartesianMesh, UnstructuredMesh, read_gmsh};
 use kinspray::ode::{LowStorageRk, OdeSystem};
@@ -116,6 +118,8 @@ impl MeshSpec {
 pub enum ScalarCase {
     /// Linear advection of a product of sines, upwind flux, weak form.
     Advection,
+    /// The same on Gauss–Legendre nodes.
+    AdvectionGaussLegendre,
     /// Burgers' equation, manufactured solution with AD source, Rusanov flux, weak form.
     BurgersWeak,
     /// The same with the entropy-conservative flux-differencing volume integral.
@@ -127,6 +131,7 @@ impl ScalarCase {
     pub fn name(&self) -> &'static str {
         match self {
             ScalarCase::Advection => "advection-upwind-weak",
+            ScalarCase::AdvectionGaussLegendre => "advection-upwind-weak-gauss-legendre",
             ScalarCase::BurgersWeak => "burgers-mms-rusanov-weak",
             ScalarCase::BurgersSplit => "burgers-mms-rusanov-split-ec",
         }
@@ -158,18 +163,21 @@ pub fn scalar_convergence<const D: usize>(
         let m = mesh.build::<D>(level)?;
         let hk = mean_element_size(&m);
         let e = match case {
-            ScalarCase::Advection => {
+            ScalarCase::Advection | ScalarCase::AdvectionGaussLegendre => {
                 let a = velocity::<D>();
                 let sol = AdvectedSine { velocity: a, mean: 1.0, amplitude: 0.5, wavenumber: PI };
-                run(&m, LinearAdvection::new(a), Upwind, WeakForm, sol, false, degree, hk, h.first().copied())?
+                let nodes = if case == ScalarCase::Advection { NodeSet::GaussLobatto } else { NodeSet::GaussLegendre };
+                let params = DgParams { degree, nodes, ..Default::default() };
+                run(&m, LinearAdvection::new(a), Upwind, WeakForm, sol, false, params, hk, h.first().copied())?
             }
             ScalarCase::BurgersWeak | ScalarCase::BurgersSplit => {
+                let lgl = DgParams { degree, ..Default::default() };
                 let sol = ProductSine { mean: 2.0, amplitude: 0.5, wavenumber: PI, frequency: 1.0 };
                 if case == ScalarCase::BurgersWeak {
-                    run(&m, Burgers::<D>::new(), Rusanov, WeakForm, sol, true, degree, hk, h.first().copied())?
+                    run(&m, Burgers::<D>::new(), Rusanov, WeakForm, sol, true, lgl, hk, h.first().copied())?
                 } else {
                     let v = FluxDifferencing(BurgersEntropyConservative);
-                    run(&m, Burgers::<D>::new(), Rusanov, v, sol, true, degree, hk, h.first().copied())?
+                    run(&m, Burgers::<D>::new(), Rusanov, v, sol, true, lgl, hk, h.first().copied())?
                 }
             }
         };
@@ -179,7 +187,11 @@ pub fn scalar_convergence<const D: usize>(
             errs[k].push(e.1[k]);
         }
     }
-    let study = if case == ScalarCase::Advection { "advection" } else { "burgers-mms" };
+    let study = match case {
+        ScalarCase::Advection => "advection",
+        ScalarCase::AdvectionGaussLegendre => "gauss-legendre",
+        _ => "burgers-mms",
+    };
     let p = (degree + 1) as f64;
     let fit_from = match mesh {
         MeshSpec::Gmsh { levels, .. } => levels.saturating_sub(3),
@@ -278,7 +290,7 @@ fn run<const D: usize, L, F, V, S>(
     volume: V,
     sol: S,
     with_source: bool,
-    degree: usize,
+    params: DgParams,
     h: f64,
     h0: Option<f64>,
 ) -> Result<(usize, [f64; 3]), DgError>
@@ -293,7 +305,8 @@ where
         let s = bc_sol.clone();
         Dirichlet(move |x: &[f64; D], t: f64| s.at(x, t))
     });
-    let mut dg = Dg::new(mesh, law.clone(), flux, volume, bcs, DgParams { degree, ..Default::default() })?;
+    let degree = params.degree;
+    let mut dg = Dg::new(mesh, law.clone(), flux, volume, bcs, params)?;
     if with_source {
         dg = dg.with_source(ManufacturedSource { law, solution: sol.clone() });
     }

@@ -171,7 +171,7 @@ fn integrate(run: &mut DoubleMachRun, samples: usize) -> Result<(), String> {
         .with("y-", bottom)
         .with("y+", top);
     let volume = SubcellBlending::new(FluxDifferencing(Ranocha), Rusanov, HennemannGassner::new(DensityTimesPressure));
-    let params = DgParams { degree, parallelism: Parallelism::Rayon };
+    let params = DgParams { degree, parallelism: Parallelism::Rayon, ..Default::default() };
     let mut dg = Dg::new(&mesh, law, Rusanov, volume, bcs, params)
         .map_err(|e| e.to_string())?
         .with_limiter(ZhangShuLimiter::new(law));

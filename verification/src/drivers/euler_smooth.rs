@@ -33,7 +33,8 @@ use kinspray::dg::shock_capturing::{
     ArtificialViscosity, Density, DensityTimesPressure, HennemannGassner, PerssonPeraire, SubcellBlending,
 };
 use kinspray::dg::{
-    BoundaryConditions, Dg, DgError, DgParams, Dirichlet, FluxDifferencing, ViscousScheme, VolumeIntegral, WeakForm,
+    BoundaryConditions, Dg, DgError, DgParams, Dirichlet, FluxDifferencing, NodeSet, ViscousScheme, VolumeIntegral,
+    WeakForm,
 };
 use kinspray::equations::{ConservationLaw, Euler, Primitive};
 use kinspray::gas::IdealGas;
@@ -82,6 +83,8 @@ impl EulerCase {
 pub enum EulerForm {
     /// Weak form, HLLC surface flux.
     Weak,
+    /// Weak form, HLLC surface flux, on Gauss–Legendre nodes.
+    WeakGaussLegendre,
     /// Flux differencing with Ranocha's flux, HLLC surface flux.
     SplitRanocha,
     /// `SplitRanocha` blended with the HLLC subcell finite volume by the
@@ -102,6 +105,7 @@ impl EulerForm {
     pub fn name(&self) -> &'static str {
         match self {
             EulerForm::Weak => "weak/HLLC",
+            EulerForm::WeakGaussLegendre => "weak/HLLC on Gauss-Legendre nodes",
             EulerForm::SplitRanocha => "split-Ranocha/HLLC",
             EulerForm::Blended => "blend(split-Ranocha, FV-HLLC, HG rho*p)/HLLC",
             EulerForm::Viscosity => "weak/HLLC + AV(Persson-Peraire rho)",
@@ -136,7 +140,11 @@ where
         }
         linf.push(einf);
     }
-    let study = if case == EulerCase::Vortex { "euler-vortex" } else { "euler-mms" };
+    let study = match (case, form) {
+        (_, EulerForm::WeakGaussLegendre) => "gauss-legendre",
+        (EulerCase::Vortex, _) => "euler-vortex",
+        _ => "euler-mms",
+    };
     let form_name = form.name();
     let names = <Euler<D> as ConservationLaw<D, NV>>::variable_names(&Euler::new(IdealGas::AIR));
     let label = format!("{} {form_name}", case.name());
@@ -209,28 +217,32 @@ where
     PeriodicEulerMms: ExactSolution<D, NV>,
 {
     let law = Euler::<D>::new(IdealGas::AIR);
+    let nodes = if form == EulerForm::WeakGaussLegendre { NodeSet::GaussLegendre } else { NodeSet::GaussLobatto };
+    let params = DgParams { degree, nodes, ..Default::default() };
     macro_rules! go {
         ($sol:expr, $source:expr) => {
             match form {
-                EulerForm::Weak | EulerForm::Viscosity | EulerForm::Hartmann => run_with(
-                    mesh,
-                    law,
-                    Hllc::default(),
-                    WeakForm,
-                    $sol,
-                    (
-                        $source,
-                        match form {
-                            EulerForm::Viscosity => Some(ViscosityModel::PerssonPeraire),
-                            EulerForm::Hartmann => Some(ViscosityModel::Hartmann),
-                            _ => None,
-                        },
-                    ),
-                    degree,
-                    case.t_end(),
-                    h,
-                    h0,
-                ),
+                EulerForm::Weak | EulerForm::WeakGaussLegendre | EulerForm::Viscosity | EulerForm::Hartmann => {
+                    run_with(
+                        mesh,
+                        law,
+                        Hllc::default(),
+                        WeakForm,
+                        $sol,
+                        (
+                            $source,
+                            match form {
+                                EulerForm::Viscosity => Some(ViscosityModel::PerssonPeraire),
+                                EulerForm::Hartmann => Some(ViscosityModel::Hartmann),
+                                _ => None,
+                            },
+                        ),
+                        params,
+                        case.t_end(),
+                        h,
+                        h0,
+                    )
+                }
                 EulerForm::Blended => run_with(
                     mesh,
                     law,
@@ -242,7 +254,7 @@ where
                     ),
                     $sol,
                     ($source, None),
-                    degree,
+                    params,
                     case.t_end(),
                     h,
                     h0,
@@ -254,7 +266,7 @@ where
                     FluxDifferencing(Ranocha),
                     $sol,
                     ($source, None),
-                    degree,
+                    params,
                     case.t_end(),
                     h,
                     h0,
@@ -301,7 +313,7 @@ fn run_with<const D: usize, const NV: usize, F, V, S>(
     volume: V,
     sol: S,
     (with_source, viscosity): (bool, Option<ViscosityModel>),
-    degree: usize,
+    params: DgParams,
     t_end: f64,
     h: f64,
     h0: Option<f64>,
@@ -317,7 +329,8 @@ where
         let s = bc_sol.clone();
         Dirichlet(move |x: &[f64; D], t: f64| s.at(x, t))
     });
-    let mut dg = Dg::new(mesh, law, flux, volume, bcs.clone(), DgParams { degree, ..Default::default() })?;
+    let degree = params.degree;
+    let mut dg = Dg::new(mesh, law, flux, volume, bcs.clone(), params)?;
     let u0 = dg.project(|x| sol.at(x, 0.0));
     match viscosity {
         Some(ViscosityModel::PerssonPeraire) => {
@@ -353,7 +366,8 @@ where
 /// Free-stream preservation: the largest $|d\mathbf u/dt|$ of a constant
 /// supersonic SI state ($\rho = 1.2$ kg/m³, $\mathbf v = (300, -150, 90)$ m/s,
 /// $p = 10^5$ Pa; Dirichlet data on every boundary) on `mesh` at `degree`,
-/// weak and split (Ranocha) form with HLLC, relative to the flux-divergence
+/// weak and split (Ranocha) form with HLLC on Gauss–Lobatto nodes and the
+/// weak form on Gauss–Legendre nodes (the largest of the three), relative to the flux-divergence
 /// scale $(|\mathbf v| + a)\max_k|u_k|/h$. Round-off (≈ 1e-14) if the
 /// discretisation preserves a free stream.
 pub fn euler_free_stream_residual<const D: usize, const NV: usize>(
@@ -380,6 +394,12 @@ where
     let mut w = worst(&du);
     let mut split = Dg::new(mesh, law, Hllc::default(), FluxDifferencing(Ranocha), bcs(), params)?;
     split.rhs(&u, 0.0, &mut du)?;
+    w = w.max(worst(&du));
+    // Gauss-Legendre nodes, weak form: face states and normals interpolated.
+    let gl = DgParams { nodes: NodeSet::GaussLegendre, ..params };
+    let mut weak_gl = Dg::new(mesh, law, Hllc::default(), WeakForm, bcs(), gl)?;
+    let u = weak_gl.project(|_| state);
+    weak_gl.rhs(&u, 0.0, &mut du)?;
     w = w.max(worst(&du));
     Ok(w / scale)
 }

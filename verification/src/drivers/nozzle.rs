@@ -214,7 +214,9 @@ pub fn run_nozzle(case: &NozzleCase) -> Result<NozzleRun, String> {
     let gas = IdealGas::AIR;
     let euler = Euler::<2>::new(gas);
     let mesh = nozzle_mesh(case.cells, if case.viscous { 2.0 } else { 0.0 })?;
-    let space = DgSpace::new(&mesh, DgParams { degree: case.degree, parallelism: Parallelism::Rayon }).map_err(s)?;
+    let space =
+        DgSpace::new(&mesh, DgParams { degree: case.degree, parallelism: Parallelism::Rayon, ..Default::default() })
+            .map_err(s)?;
     let inflow = TotalInflow::new(euler, TOTAL_PRESSURE, TOTAL_TEMPERATURE).map_err(s)?;
     let outlet = PressureOutlet::new(euler, BACK_PRESSURE_RATIO * TOTAL_PRESSURE, TOTAL_TEMPERATURE).map_err(s)?;
     let bcs = BoundaryConditions::new().with("x-", inflow).with("x+", outlet).with("y-", SlipWall::new(euler));
@@ -302,7 +304,8 @@ pub fn outlet_reflection(outlet: PulseOutlet, degree: usize, cells: usize) -> Re
         euler.conservative(&Primitive { density: rho, velocity: [u0 + 2.0 * (c - c0) / (g - 1.0)], pressure: p })
     };
     let mesh = CartesianMesh::<1>::new([0.0], [PULSE_LENGTH], [cells], [false]).build().map_err(|e| e.to_string())?;
-    let space = DgSpace::new(&mesh, DgParams { degree, parallelism: Parallelism::Serial }).map_err(s)?;
+    let space =
+        DgSpace::new(&mesh, DgParams { degree, parallelism: Parallelism::Serial, ..Default::default() }).map_err(s)?;
     let bcs = BoundaryConditions::new().with("x-", FarField::new(euler, rho0, [u0], p0).map_err(s)?);
     let bcs = match outlet {
         PulseOutlet::Pressure => bcs.with("x+", PressureOutlet::new(euler, p0, t0).map_err(s)?),

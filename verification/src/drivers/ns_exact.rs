@@ -139,7 +139,7 @@ pub fn becker_gas() -> IdealGas {
 pub fn becker_errors(degree: usize, scheme: ViscousScheme, cells: usize) -> Result<([f64; 3], f64), DgError> {
     let gas = becker_gas();
     let m = CartesianMesh::<1>::new([-2.0], [2.0], [cells], [false]).build()?;
-    let space = DgSpace::new(&m, DgParams { degree, parallelism: Parallelism::Serial })?;
+    let space = DgSpace::new(&m, DgParams { degree, parallelism: Parallelism::Serial, ..Default::default() })?;
     let ns = NavierStokes::<1, _>::new(gas, 0.75, ConstantViscosity(0.75 * 0.225))
         .map_err(|e| DgError::InvalidParameter { field: "gas", reason: e.to_string() })?;
     let bcs = BoundaryConditions::new().with_all(m.boundary_tags(), || Dirichlet(becker));
@@ -170,7 +170,7 @@ pub fn becker_viscosity_ratio(
     let gas = becker_gas();
     let mu = 0.75 * 0.225;
     let m = CartesianMesh::<1>::new([-2.0], [2.0], [cells], [false]).build()?;
-    let space = DgSpace::new(&m, DgParams { degree, parallelism: Parallelism::Serial })?;
+    let space = DgSpace::new(&m, DgParams { degree, parallelism: Parallelism::Serial, ..Default::default() })?;
     let ns = NavierStokes::<1, _>::new(gas, 0.75, ConstantViscosity(mu))
         .map_err(|e| DgError::InvalidParameter { field: "gas", reason: e.to_string() })?;
     let bcs = BoundaryConditions::new().with_all(m.boundary_tags(), || Dirichlet(becker));
@@ -233,7 +233,7 @@ pub fn channel_errors(
         }
     };
     let m = CartesianMesh::<2>::new([0.0, lo], [2.0 * h, hi], [2, cells], [true, false]).build()?;
-    let space = DgSpace::new(&m, DgParams { degree, parallelism: Parallelism::Serial })?;
+    let space = DgSpace::new(&m, DgParams { degree, parallelism: Parallelism::Serial, ..Default::default() })?;
     let ns = NavierStokes::<2, _>::new(IdealGas::AIR, PR, ConstantViscosity(MU))
         .map_err(|e| DgError::InvalidParameter { field: "gas", reason: e.to_string() })?;
     let euler = *ns.euler();

@@ -80,7 +80,7 @@ pub fn pyfr_vortex_run(degree: usize, cells: usize, t_end: f64, threads: usize) 
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|e| e.to_string())?;
     let mesh = CartesianMesh::<2>::cube(-10.0, 10.0, cells, true).build().map_err(|e| e.to_string())?;
     let law = Euler::<2>::new(IdealGas::AIR);
-    let params = DgParams { degree, parallelism: Parallelism::Rayon };
+    let params = DgParams { degree, parallelism: Parallelism::Rayon, ..Default::default() };
     let mut dg: Dg<2, 4, Euler<2>, Rusanov, WeakForm> =
         Dg::new(&mesh, law, Rusanov, WeakForm, BoundaryConditions::new(), params).map_err(|e| e.to_string())?;
     let u0 = dg.project(|x| pyfr_vortex_state(&law, x, 0.0));

@@ -145,7 +145,7 @@ fn integrate<V: VolumeIntegral<2, 4, Euler<2>>>(run: &mut SedovRun, volume: V) -
     let length = 1.2;
     let mesh = CartesianMesh::<2>::cube(0.0, length, elements, false).build().map_err(|e| e.to_string())?;
     let bcs = BoundaryConditions::new().with_all(mesh.boundary_tags(), || SlipWall::new(law));
-    let params = DgParams { degree, parallelism: Parallelism::Rayon };
+    let params = DgParams { degree, parallelism: Parallelism::Rayon, ..Default::default() };
     let mut dg = Dg::new(&mesh, law, Rusanov, volume, bcs, params)
         .map_err(|e| e.to_string())?
         .with_limiter(ZhangShuLimiter::new(law));

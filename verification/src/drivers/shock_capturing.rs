@@ -417,7 +417,7 @@ pub(crate) fn evolve<F: NumericalFlux<1, 3, Euler<1>>, V: VolumeIntegral<1, 3, E
             law.conservative(&Primitive { density: s.0, velocity: [s.1], pressure: s.2 })
         })
     });
-    let params = DgParams { degree: run.degree, parallelism: kinspray::dg::Parallelism::Serial };
+    let params = DgParams { degree: run.degree, parallelism: kinspray::dg::Parallelism::Serial, ..Default::default() };
     let mut dg = Dg::new(&mesh, law, surface, volume, bcs.clone(), params).map_err(|e| e.to_string())?;
     let mut u = dg.project(|x| {
         let s = (problem.init)(x[0]);

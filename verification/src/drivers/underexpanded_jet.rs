@@ -284,7 +284,7 @@ fn integrate(run: &mut JetRun) -> Result<(), String> {
     let bcs =
         BoundaryConditions::new().with("x-", slit).with("y-", SlipWall::new(law)).with("x+", outlet).with("y+", outlet);
     let volume = SubcellBlending::new(FluxDifferencing(Ranocha), Rusanov, HennemannGassner::new(DensityTimesPressure));
-    let params = DgParams { degree: case.degree, parallelism: Parallelism::Rayon };
+    let params = DgParams { degree: case.degree, parallelism: Parallelism::Rayon, ..Default::default() };
     let mut dg = Dg::new(&mesh, law, Rusanov, volume, bcs, params).map_err(s)?.with_limiter(ZhangShuLimiter::new(law));
     let rest: [f64; 4] = law.conservative(&Primitive { density: pb / (r * t0), velocity: [0.0, 0.0], pressure: pb });
     let mut u = dg.project(|_| rest);

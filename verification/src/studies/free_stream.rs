@@ -30,7 +30,7 @@ const FREE_STREAM_TOLERANCE: f64 = 1e-12;
 
 fn free_stream(quick: bool) -> Result<StudyOutput, String> {
     let mut md = String::from(
-        "\n## Residual of a constant state\n\nmax |du/dt| relative to (|v| + a) max|u| / h, weak and split form (HLLC), constant supersonic SI state with Dirichlet data on every boundary; required ≤ 1e-12.\n\n| mesh | dim | N | residual | |\n|---|---:|---:|---:|---|\n",
+        "\n## Residual of a constant state\n\nmax |du/dt| relative to (|v| + a) max|u| / h, the largest of the weak and split forms (HLLC) on Gauss–Lobatto nodes and the weak form on Gauss–Legendre nodes, constant supersonic SI state with Dirichlet data on every boundary; required ≤ 1e-12.\n\n| mesh | dim | N | residual | |\n|---|---:|---:|---:|---|\n",
     );
     let mut rows = Vec::new();
     let mut bad = Vec::new();
@@ -67,5 +67,7 @@ fn free_stream(quick: bool) -> Result<StudyOutput, String> {
 
 const FREE_STREAM_INTRO: &str = "Free-stream preservation: a constant supersonic SI state must have a zero \
 right-hand side to round-off on randomly perturbed and Gmsh unstructured meshes in 2-D and 3-D, weak and \
-split form, degrees 1–5 (the metric terms are computed in conservative curl form, so the discrete metric \
-identities hold).";
+split form on Gauss–Lobatto nodes and the weak form on Gauss–Legendre nodes, degrees 0–5 (the metric terms \
+are computed in conservative curl form, so the discrete metric identities hold; on Gauss–Legendre nodes \
+they are those of the Lobatto nodes interpolated, and the face vectors the interpolants of the volume \
+terms).";

@@ -7,6 +7,7 @@ mod drag_laws;
 mod euler_mms;
 mod euler_vortex;
 mod free_stream;
+mod gauss_legendre;
 mod hydro;
 mod impact;
 mod materials;
@@ -33,6 +34,7 @@ pub use drag_laws::DragLaws;
 pub use euler_mms::EulerMms;
 pub use euler_vortex::EulerVortex;
 pub use free_stream::FreeStream;
+pub use gauss_legendre::GaussLegendre;
 pub use hydro::Hydro;
 pub use impact::Impact;
 pub use materials::Materials;
@@ -76,6 +78,7 @@ pub fn all() -> Vec<Box<dyn Study>> {
         Box::new(UnderexpandedJetDegree),
         Box::new(ShockWorkPrecision),
         Box::new(EulerVortex),
+        Box::new(GaussLegendre),
         Box::new(EulerMms),
         Box::new(FreeStream),
         Box::new(NsMms),
