@@ -131,6 +131,15 @@ where
     g.finish();
 }
 
+/// The smooth state of the `rk_step_2d` group.
+fn pyfr_like(law: &Euler<2>, x: &[f64; 2]) -> [f64; 4] {
+    law.conservative(&Primitive {
+        density: 1.2 + 0.1 * x[0].sin(),
+        velocity: [100.0 * (x[0] + 0.3).cos(), 100.0 * (x[1] + 0.3).cos()],
+        pressure: 1e5 * (1.0 + 0.1 * x[1].cos()),
+    })
+}
+
 /// The right-hand side inside Runge–Kutta steps against the bare one (issue #12, item 2).
 fn rk_step(c: &mut Criterion) {
     let mut g = c.benchmark_group("rk_step_2d");
@@ -142,13 +151,7 @@ fn rk_step(c: &mut Criterion) {
         let params = DgParams { degree: 3, parallelism: par, ..Default::default() };
         let mut dg: Dg<2, 4, Euler<2>, Rusanov, WeakForm> =
             Dg::new(&mesh, law, Rusanov, WeakForm, BoundaryConditions::new(), params).expect("dg");
-        let u = dg.project(|x| {
-            law.conservative(&Primitive {
-                density: 1.2 + 0.1 * x[0].sin(),
-                velocity: [100.0 * (x[0] + 0.3).cos(), 100.0 * (x[1] + 0.3).cos()],
-                pressure: 1e5 * (1.0 + 0.1 * x[1].cos()),
-            })
-        });
+        let u = dg.project(|x| pyfr_like(&law, x));
         let mut y = u.as_flattened().to_vec();
         let mut dy = vec![0.0; y.len()];
         let nodes = dg.n_nodes() as u64;
@@ -165,6 +168,20 @@ fn rk_step(c: &mut Criterion) {
         });
         g.throughput(Throughput::Elements(5 * nodes));
         g.bench_function(format!("ck45 step/{label}"), |b| {
+            b.iter(|| pool.install(|| ck.step(&mut dg, 0.0, &mut y, 1e-9, None).expect("step")))
+        });
+        // The same on Gauss-Legendre nodes: the trace pass and the line lifting on top.
+        let gl = DgParams { nodes: kinspray::dg::NodeSet::GaussLegendre, ..params };
+        let mut dg: Dg<2, 4, Euler<2>, Rusanov, WeakForm> =
+            Dg::new(&mesh, law, Rusanov, WeakForm, BoundaryConditions::new(), gl).expect("dg");
+        let y = dg.project(|x| pyfr_like(&law, x)).as_flattened().to_vec();
+        g.throughput(Throughput::Elements(nodes));
+        g.bench_function(format!("gauss-legendre bare rhs/{label}"), |b| {
+            b.iter(|| pool.install(|| OdeSystem::rhs(&mut dg, 0.0, black_box(&y), &mut dy).expect("rhs")))
+        });
+        g.throughput(Throughput::Elements(5 * nodes));
+        let mut y = y;
+        g.bench_function(format!("gauss-legendre ck45 step/{label}"), |b| {
             b.iter(|| pool.install(|| ck.step(&mut dg, 0.0, &mut y, 1e-9, None).expect("step")))
         });
     }

@@ -44,7 +44,10 @@ fn peers() {
     assert_eq!(quick(&Peers, true).len(), 1);
     use kinspray_verification::drivers::pyfr_vortex_run;
     for (cells, t_end, threads) in [(0, 1.0, 1), (4, f64::NAN, 1), (4, -1.0, 1), (4, 1.0, 0)] {
-        assert!(pyfr_vortex_run(3, cells, t_end, threads).is_err(), "{cells} {t_end} {threads}");
+        assert!(
+            pyfr_vortex_run(kinspray::dg::NodeSet::GaussLobatto, 3, cells, t_end, threads).is_err(),
+            "{cells} {t_end} {threads}"
+        );
     }
 }
 

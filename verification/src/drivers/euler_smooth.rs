@@ -429,6 +429,8 @@ pub enum VortexFlux {
 /// One point of the vortex work–precision study.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct EulerWorkPoint {
+    /// The collocation nodes.
+    pub nodes: NodeSet,
     /// Degree.
     pub degree: usize,
     /// Elements per direction.
@@ -447,10 +449,16 @@ pub struct EulerWorkPoint {
     pub rhs_evaluations: u64,
 }
 
-/// Runs the isentropic vortex (weak form, periodic Cartesian mesh with
-/// `cells`² elements, Courant number 0.5) and measures error and wall time;
-/// `None` if the run is unstable.
-pub fn vortex_work_point(degree: usize, cells: usize, rk: EulerRk, flux: VortexFlux) -> Option<EulerWorkPoint> {
+/// Runs the isentropic vortex (weak form on `nodes`, periodic Cartesian
+/// mesh with `cells`² elements, Courant number 0.5) and measures error and
+/// wall time; `None` if the run is unstable.
+pub fn vortex_work_point(
+    nodes: NodeSet,
+    degree: usize,
+    cells: usize,
+    rk: EulerRk,
+    flux: VortexFlux,
+) -> Option<EulerWorkPoint> {
     use kinspray::mesh::CartesianMesh;
     use kinspray::ode::{ButcherTableau, ExplicitRungeKutta};
     use kinspray::riemann::{Roe, Rusanov};
@@ -466,7 +474,7 @@ pub fn vortex_work_point(degree: usize, cells: usize, rk: EulerRk, flux: VortexF
                 $flux,
                 WeakForm,
                 BoundaryConditions::new(),
-                DgParams { degree, ..Default::default() },
+                DgParams { degree, nodes, ..Default::default() },
             )
             .ok()?;
             let u0 = dg.project(|x| sol.at(x, 0.0));
@@ -488,6 +496,7 @@ pub fn vortex_work_point(degree: usize, cells: usize, rk: EulerRk, flux: VortexF
             let (u, _) = y.as_chunks::<4>();
             let error = dg.space().errors(u, t_end, |x, t| sol.at(x, t)).ok()?.l2[0];
             error.is_finite().then_some(EulerWorkPoint {
+                nodes,
                 degree,
                 cells,
                 rk,

@@ -13,7 +13,7 @@
 //! norm of density over the domain, $\sqrt{\int(\rho - \rho_{exact})^2\,dA}$,
 //! as in the issue.
 
-use kinspray::dg::{BoundaryConditions, Dg, DgParams, Parallelism, WeakForm};
+use kinspray::dg::{BoundaryConditions, Dg, DgParams, NodeSet, Parallelism, WeakForm};
 use kinspray::equations::{Euler, Primitive};
 use kinspray::gas::IdealGas;
 use kinspray::mesh::CartesianMesh;
@@ -49,6 +49,8 @@ pub fn pyfr_vortex_state(law: &Euler<2>, x: &[f64; 2], t: f64) -> [f64; 4] {
 /// One run of the vortex.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct PyfrVortexRun {
+    /// The collocation nodes.
+    pub nodes: NodeSet,
     /// Degree.
     pub degree: usize,
     /// Elements per direction.
@@ -68,10 +70,16 @@ pub struct PyfrVortexRun {
 }
 
 /// Runs the vortex on `cells`² elements of degree `degree` to `t_end`:
-/// Gauss–Lobatto DGSEM, weak form, Rusanov flux (PyFR's example's Riemann
+/// DGSEM on `nodes`, weak form, Rusanov flux (PyFR's example's Riemann
 /// solver), Carpenter–Kennedy RK4(5) at Courant number 0.5, on a rayon pool
 /// of `threads` threads.
-pub fn pyfr_vortex_run(degree: usize, cells: usize, t_end: f64, threads: usize) -> Result<PyfrVortexRun, String> {
+pub fn pyfr_vortex_run(
+    nodes: NodeSet,
+    degree: usize,
+    cells: usize,
+    t_end: f64,
+    threads: usize,
+) -> Result<PyfrVortexRun, String> {
     if threads == 0 || cells == 0 || !(t_end.is_finite() && t_end > 0.0) {
         return Err(format!(
             "threads ({threads}) and cells ({cells}) must be at least 1 and t_end ({t_end}) positive and finite"
@@ -80,7 +88,7 @@ pub fn pyfr_vortex_run(degree: usize, cells: usize, t_end: f64, threads: usize) 
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|e| e.to_string())?;
     let mesh = CartesianMesh::<2>::cube(-10.0, 10.0, cells, true).build().map_err(|e| e.to_string())?;
     let law = Euler::<2>::new(IdealGas::AIR);
-    let params = DgParams { degree, parallelism: Parallelism::Rayon, ..Default::default() };
+    let params = DgParams { degree, parallelism: Parallelism::Rayon, nodes };
     let mut dg: Dg<2, 4, Euler<2>, Rusanov, WeakForm> =
         Dg::new(&mesh, law, Rusanov, WeakForm, BoundaryConditions::new(), params).map_err(|e| e.to_string())?;
     let u0 = dg.project(|x| pyfr_vortex_state(&law, x, 0.0));
@@ -96,6 +104,7 @@ pub fn pyfr_vortex_run(degree: usize, cells: usize, t_end: f64, threads: usize) 
         return Err(format!("N = {degree}, {cells}^2: non-finite error"));
     }
     Ok(PyfrVortexRun {
+        nodes,
         degree,
         cells,
         threads,

@@ -5,6 +5,7 @@
 
 use crate::drivers::{PYFR_VORTEX_PERIOD, PyfrVortexRun, pyfr_vortex_run};
 use crate::study::{Study, StudyOutput, Tier};
+use kinspray::dg::NodeSet;
 use kinspray::verify::ConvergenceResult;
 use std::fmt::Write;
 
@@ -31,13 +32,20 @@ impl Study for Peers {
 const TARGET: f64 = 1e-4;
 
 /// Meshes tried per degree, coarsest first, for the time to accuracy (the
-/// lists start at the issue's comparison points, N = 3 on 40², N = 4 on 20²).
-fn mesh_ladder(p: usize) -> &'static [usize] {
-    match p {
-        3 => &[40, 48, 56, 64, 72, 80, 96, 112],
-        4 => &[20, 24, 28, 32, 36, 40, 48],
-        5 => &[12, 14, 16, 18, 20, 24, 28, 32, 36, 40],
-        6 => &[10, 12, 14, 16, 18, 20, 22, 24, 28],
+/// Lobatto lists start at the issue's comparison points, N = 3 on 40², N = 4
+/// on 20²; the Legendre ones lower, the scheme being about one degree more
+/// accurate).
+fn mesh_ladder(nodes: NodeSet, p: usize) -> &'static [usize] {
+    match (nodes, p) {
+        (NodeSet::GaussLegendre, 3) => &[24, 28, 32, 36, 40, 48, 56, 64, 72, 80],
+        (NodeSet::GaussLegendre, 4) => &[14, 16, 18, 20, 22, 24, 28, 32, 36, 40],
+        (NodeSet::GaussLegendre, 5) => &[10, 12, 14, 16, 18, 20, 24, 28],
+        (NodeSet::GaussLegendre, 6) => &[8, 10, 12, 14, 16, 18, 20, 22],
+        (NodeSet::GaussLegendre, _) => &[6, 8, 10, 12, 14, 16, 18],
+        (_, 3) => &[40, 48, 56, 64, 72, 80, 96, 112],
+        (_, 4) => &[20, 24, 28, 32, 36, 40, 48],
+        (_, 5) => &[12, 14, 16, 18, 20, 24, 28, 32, 36, 40],
+        (_, 6) => &[10, 12, 14, 16, 18, 20, 22, 24, 28],
         _ => &[8, 10, 12, 14, 16, 18],
     }
 }
@@ -49,7 +57,7 @@ fn peers(quick: bool) -> Result<StudyOutput, String> {
     // 64²-128², rising towards 4): the required order says where each tier is.
     let (t_order, levels, required) = if quick { (1.0, vec![16, 32, 64], 3.3) } else { (1.0, vec![32, 64, 128], 3.5) };
     let runs: Vec<PyfrVortexRun> =
-        levels.iter().map(|&c| pyfr_vortex_run(3, c, t_order, 1)).collect::<Result<_, _>>()?;
+        levels.iter().map(|&c| pyfr_vortex_run(NodeSet::GaussLobatto, 3, c, t_order, 1)).collect::<Result<_, _>>()?;
     let order = ConvergenceResult::new(
         "peers",
         "PyFR vortex, t = 1",
@@ -68,50 +76,61 @@ fn peers(quick: bool) -> Result<StudyOutput, String> {
     if !quick {
         let _ = writeln!(
             md,
-            "\n## Time to L2(ρ) ≤ 1e-4 after one period (t = 20)\n\nFor each degree the coarsest mesh of its ladder that reaches the target on one thread, then the same run on two threads; wall time of the time integration only. PyFR's figures are the issue's (PyFR 3.1, OpenMP, Gauss–Legendre points, Rusanov; same machine, not re-run here).\n\n| N | mesh | DOF | L2(ρ) | wall time, 1 thread (s) | 2 threads (s) | speed-up | RHS evaluations |\n|---:|---:|---:|---:|---:|---:|---:|---:|"
+            "\n## Time to L2(ρ) ≤ 1e-4 after one period (t = 20)\n\nFor each node set and degree the coarsest mesh of its ladder that reaches the target on one thread, then the same run on two threads; wall time of the time integration only. PyFR's figures are the issue's (PyFR 3.1, OpenMP, Gauss–Legendre points, Rusanov; same machine, not re-run here).\n\n| nodes | N | mesh | DOF | L2(ρ) | wall time, 1 thread (s) | 2 threads (s) | speed-up | RHS evaluations |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|"
         );
         let mut comparison = Vec::new();
-        for p in 3..=7 {
-            let mut found = None;
-            for &cells in mesh_ladder(p) {
-                let run = pyfr_vortex_run(p, cells, PYFR_VORTEX_PERIOD, 1)?;
-                rows.push(serde_json::json!({ "kind": "ladder", "run": run }));
-                if (p, cells) == (3, 40) || (p, cells) == (4, 20) {
-                    comparison.push(run.clone());
+        for nodes in [NodeSet::GaussLobatto, NodeSet::GaussLegendre] {
+            let mut ladder: Vec<PyfrVortexRun> = Vec::new();
+            for p in 3..=7 {
+                let mut found = None;
+                for &cells in mesh_ladder(nodes, p) {
+                    let run = pyfr_vortex_run(nodes, p, cells, PYFR_VORTEX_PERIOD, 1)?;
+                    rows.push(serde_json::json!({ "kind": "ladder", "run": run }));
+                    ladder.push(run.clone());
+                    if run.error <= TARGET {
+                        found = Some(run);
+                        break;
+                    }
                 }
-                if run.error <= TARGET {
-                    found = Some(run);
-                    break;
+                match found {
+                    Some(one) => {
+                        let two = pyfr_vortex_run(nodes, p, one.cells, PYFR_VORTEX_PERIOD, 2)?;
+                        let _ = writeln!(
+                            md,
+                            "| {nodes} | {p} | {c}² | {} | {:.2e} | {:.2} | {:.2} | {:.2} | {} |",
+                            one.dofs,
+                            one.error,
+                            one.wall_time,
+                            two.wall_time,
+                            one.wall_time / two.wall_time,
+                            one.rhs_evaluations,
+                            c = one.cells
+                        );
+                        rows.push(
+                            serde_json::json!({ "kind": "time-to-accuracy", "one_thread": one, "two_threads": two }),
+                        );
+                    }
+                    None => {
+                        let _ = writeln!(md, "| {nodes} | {p} | not reached on its ladder | | | | | | |");
+                    }
                 }
             }
-            match found {
-                Some(one) => {
-                    let two = pyfr_vortex_run(p, one.cells, PYFR_VORTEX_PERIOD, 2)?;
-                    let _ = writeln!(
-                        md,
-                        "| {p} | {c}² | {} | {:.2e} | {:.2} | {:.2} | {:.2} | {} |",
-                        one.dofs,
-                        one.error,
-                        one.wall_time,
-                        two.wall_time,
-                        one.wall_time / two.wall_time,
-                        one.rhs_evaluations,
-                        c = one.cells
-                    );
-                    rows.push(serde_json::json!({ "kind": "time-to-accuracy", "one_thread": one, "two_threads": two }));
-                }
-                None => {
-                    let _ = writeln!(md, "| {p} | not reached on its ladder | | | | | | |");
-                }
+            // The issue's same-degree comparison points (on the ladder, or run).
+            for (p, cells) in [(3, 40), (4, 20)] {
+                let error = match ladder.iter().find(|r| (r.degree, r.cells) == (p, cells)) {
+                    Some(r) => r.error,
+                    None => pyfr_vortex_run(nodes, p, cells, PYFR_VORTEX_PERIOD, 1)?.error,
+                };
+                comparison.push((nodes, p, cells, error));
             }
         }
         let _ = writeln!(
             md,
-            "\nPyFR (issue #12): 1.4–1.9 s at N = 4 on 20²; best 2.5–3.0 s at N = 5 on 20² (5.1e-5).\n\n## Same degree, same mesh (t = 20, one thread)\n\n| N | mesh | kinspray L2(ρ) | PyFR L2(ρ) (issue) | ratio |\n|---:|---:|---:|---:|---:|"
+            "\nPyFR (issue #12): 1.4–1.9 s at N = 4 on 20²; best 2.5–3.0 s at N = 5 on 20² (5.1e-5).\n\n## Same degree, same mesh (t = 20, one thread)\n\n| nodes | N | mesh | kinspray L2(ρ) | PyFR L2(ρ) (issue) | ratio |\n|---|---:|---:|---:|---:|---:|"
         );
-        for (r, pyfr) in comparison.iter().zip([7.4e-5, 1.3e-4]) {
-            let _ =
-                writeln!(md, "| {} | {}² | {:.2e} | {pyfr:.1e} | {:.1} |", r.degree, r.cells, r.error, r.error / pyfr);
+        for (nodes, p, cells, error) in comparison {
+            let pyfr = if p == 3 { 7.4e-5 } else { 1.3e-4 };
+            let _ = writeln!(md, "| {nodes} | {p} | {cells}² | {error:.2e} | {pyfr:.1e} | {:.2} |", error / pyfr);
         }
     }
     Ok(StudyOutput { results: vec![order], extra_markdown: md, json_rows: rows, plots: Vec::new() })
@@ -120,8 +139,8 @@ fn peers(quick: bool) -> Result<StudyOutput, String> {
 const PEERS_INTRO: &str = "Kinspray's side of issue #12's comparison with PyFR, on PyFR's example vortex \
 (doubly periodic [-10, 10]^2, γ = 1.4, S = 13.5, M = 0.4, R = 1.5; ρ = (1 − S²M²(γ−1)e^{2f}/(8π²))^{1/(γ−1)}, \
 u = S y e^f/(2πR), v = 1 − S x e^f/(2πR), p = ρ^γ/(γM²), f = (1 − x² − y²)/(2R²)), which travels unchanged at \
-(0, 1): the error is the un-normalised L2 norm of density, √∫(ρ − ρ_exact)² dA. Gauss–Lobatto DGSEM, weak form, \
-Rusanov flux, Carpenter–Kennedy RK4(5) at Courant number 0.5. First the order at N = 3 over t = 1 on 32²–128² \
-(required ≥ 3.5 of the expected 4: the pairwise orders still rise, 3.42 on 16²–64², 3.65 on 64²–128², as the \
-euler-vortex study's N = 3 hierarchy needs five levels; the quick tier fits 16²–64² against 3.3), then per degree N = 3–7 the coarsest mesh reaching L2(ρ) ≤ 1e-4 after one \
+(0, 1): the error is the un-normalised L2 norm of density, √∫(ρ − ρ_exact)² dA. DGSEM on Gauss–Lobatto and on \
+Gauss–Legendre nodes (PyFR's points), weak form, Rusanov flux, Carpenter–Kennedy RK4(5) at Courant number 0.5. First the order at N = 3 over t = 1 on 32²–128² \
+on Gauss–Lobatto nodes (required ≥ 3.5 of the expected 4: the pairwise orders still rise, 3.42 on 16²–64², 3.65 on 64²–128², as the \
+euler-vortex study's N = 3 hierarchy needs five levels; the quick tier fits 16²–64² against 3.3), then per node set and degree N = 3–7 the coarsest mesh reaching L2(ρ) ≤ 1e-4 after one \
 period and its wall time on one and two threads (one run each, this 2-core machine otherwise idle).";

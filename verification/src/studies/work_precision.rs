@@ -1,8 +1,9 @@
-//! The `work-precision` study: the isentropic vortex, error against wall time across degree, mesh, RK scheme and flux.
+//! The `work-precision` study: the isentropic vortex, error against wall time across node set, degree, mesh, RK scheme and flux.
 
 use super::vortex_levels;
 use crate::drivers::{EulerRk, VortexFlux, fastest_per_error, vortex_work_point};
 use crate::study::{ExtraPlot, Study, StudyOutput, Tier};
+use kinspray::dg::NodeSet;
 use std::fmt::Write;
 
 /// The `work-precision` study.
@@ -14,7 +15,7 @@ impl Study for WorkPrecision {
         "work-precision"
     }
     fn description(&self) -> &'static str {
-        "Euler DGSEM, isentropic vortex: error against wall time across degree, mesh, RK scheme and flux"
+        "Euler DGSEM, isentropic vortex: error against wall time across node set, degree, mesh, RK scheme and flux"
     }
     fn intro(&self) -> &'static str {
         WORK_PRECISION_INTRO
@@ -30,23 +31,26 @@ fn work_precision(quick: bool) -> Result<StudyOutput, String> {
     for &p in &degrees {
         let base = vortex_levels(p, false)[0];
         let sizes: Vec<usize> = if quick { vec![base] } else { vec![base, 2 * base, 4 * base] };
+        let (lobatto, legendre) = (NodeSet::GaussLobatto, NodeSet::GaussLegendre);
         for cells in sizes {
-            settings.push((p, cells, EulerRk::CarpenterKennedy45, VortexFlux::Hllc));
-            settings.push((p, cells, EulerRk::Ssprk33, VortexFlux::Hllc));
-            settings.push((p, cells, EulerRk::Rk4, VortexFlux::Hllc));
-            settings.push((p, cells, EulerRk::CarpenterKennedy45, VortexFlux::Rusanov));
-            settings.push((p, cells, EulerRk::CarpenterKennedy45, VortexFlux::Roe));
+            settings.push((lobatto, p, cells, EulerRk::CarpenterKennedy45, VortexFlux::Hllc));
+            settings.push((lobatto, p, cells, EulerRk::Ssprk33, VortexFlux::Hllc));
+            settings.push((lobatto, p, cells, EulerRk::Rk4, VortexFlux::Hllc));
+            settings.push((lobatto, p, cells, EulerRk::CarpenterKennedy45, VortexFlux::Rusanov));
+            settings.push((lobatto, p, cells, EulerRk::CarpenterKennedy45, VortexFlux::Roe));
+            settings.push((legendre, p, cells, EulerRk::CarpenterKennedy45, VortexFlux::Hllc));
+            settings.push((legendre, p, cells, EulerRk::CarpenterKennedy45, VortexFlux::Rusanov));
         }
     }
     let mut points = Vec::new();
     let mut md = String::from(
-        "\n## Isentropic vortex: error against wall time\n\nWeak form, periodic Cartesian meshes of [-10, 10]^2, Courant number 0.5, t = 2; one run per setting on this machine (2 cores, all threads). ★ marks the fastest setting reaching each error level.\n\n",
+        "\n## Isentropic vortex: error against wall time\n\nWeak form on Gauss–Lobatto or Gauss–Legendre nodes, periodic Cartesian meshes of [-10, 10]^2, Courant number 0.5, t = 2; one run per setting on this machine (2 cores, all threads). ★ marks the fastest setting reaching each error level.\n\n",
     );
     let mut failed = Vec::new();
-    for (p, cells, rk, flux) in settings {
-        match vortex_work_point(p, cells, rk, flux) {
+    for (nodes, p, cells, rk, flux) in settings {
+        match vortex_work_point(nodes, p, cells, rk, flux) {
             Some(pt) => points.push(pt),
-            None => failed.push(format!("N = {p}, {cells}^2, {rk:?}, {flux:?}")),
+            None => failed.push(format!("{nodes} N = {p}, {cells}^2, {rk:?}, {flux:?}")),
         }
     }
     let fastest = fastest_per_error(&points);
@@ -55,18 +59,19 @@ fn work_precision(quick: bool) -> Result<StudyOutput, String> {
         if let Some(b) = best {
             let _ = writeln!(
                 md,
-                "| {level:.0e} | N = {}, {}², {:?}, {:?} | {:.3e} | {:.3} |",
-                b.degree, b.cells, b.rk, b.flux, b.error, b.wall_time
+                "| {level:.0e} | {}, N = {}, {}², {:?}, {:?} | {:.3e} | {:.3} |",
+                b.nodes, b.degree, b.cells, b.rk, b.flux, b.error, b.wall_time
             );
         }
     }
-    md.push_str("\n![work-precision](work-precision-vortex.svg)\n\n| N | cells | RK | flux | nodes | L2 ρ error | wall time (s) | RHS evaluations | |\n|---:|---:|---|---|---:|---:|---:|---:|---|\n");
+    md.push_str("\n![work-precision](work-precision-vortex.svg)\n\n| node set | N | cells | RK | flux | nodes | L2 ρ error | wall time (s) | RHS evaluations | |\n|---|---:|---:|---|---|---:|---:|---:|---:|---|\n");
     let mut rows = Vec::new();
     for pt in &points {
         let star = fastest.iter().any(|(_, b)| b.is_some_and(|b| std::ptr::eq(b, pt)));
         let _ = writeln!(
             md,
-            "| {} | {} | {:?} | {:?} | {} | {:.3e} | {:.3} | {} | {} |",
+            "| {} | {} | {} | {:?} | {:?} | {} | {:.3e} | {:.3} | {} | {} |",
+            pt.nodes,
             pt.degree,
             pt.cells,
             pt.rk,
@@ -84,7 +89,7 @@ fn work_precision(quick: bool) -> Result<StudyOutput, String> {
     }
     let mut series: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
     for pt in &points {
-        let label = format!("N={} {:?} {:?}", pt.degree, pt.rk, pt.flux);
+        let label = format!("{} N={} {:?} {:?}", pt.nodes, pt.degree, pt.rk, pt.flux);
         let xy = (pt.wall_time.log10(), pt.error.log10());
         match series.iter_mut().find(|s| s.0 == label) {
             Some(s) => s.1.push(xy),
@@ -102,6 +107,6 @@ fn work_precision(quick: bool) -> Result<StudyOutput, String> {
 }
 
 const WORK_PRECISION_INTRO: &str = "The speed/accuracy trade of the Euler solver: the isentropic vortex at t = 2 \
-across degree (1–5), mesh size, Runge–Kutta scheme (Carpenter–Kennedy RK4(5), SSPRK(3,3), RK4) and surface flux \
+across node set (Gauss–Lobatto, Gauss–Legendre), degree (1–5), mesh size, Runge–Kutta scheme (Carpenter–Kennedy RK4(5), SSPRK(3,3), RK4) and surface flux \
 (HLLC, Rusanov, Roe), error against wall time, with the fastest setting for each error level marked. Wall times are \
 from one run on this machine; compare settings, not machines.";
