@@ -212,3 +212,38 @@ fn the_node_set_is_part_of_the_fingerprint_and_of_the_settings() {
     let bad = read(r#"{"degree": 4, "parallelism": "Serial", "nodes": "chebyshev"}"#).unwrap_err().to_string();
     assert!(bad.contains("chebyshev") && bad.contains("gauss-legendre"), "{bad}");
 }
+
+/// The compressible boundary conditions' inviscid parts on Gauss–Legendre
+/// faces: a uniform flow along slip walls, entering and leaving through a
+/// characteristic far field, stays uniform (round-off residual) on a
+/// perturbed mesh; a pressure outlet at the flow's own pressure and a
+/// supersonic inflow of the state itself do the same.
+#[test]
+fn compressible_boundary_conditions_keep_a_uniform_flow() {
+    use kinspray::dg::boundary_conditions::{FarField, PressureOutlet, SlipWall, SupersonicInflow};
+    let law = Euler::<2>::new(IdealGas::AIR);
+    let mut mesh = CartesianMesh::<2>::cube(0.0, 1.0, 4, false).build().unwrap();
+    mesh.perturb(0.2, 3).unwrap();
+    let (rho, v, p) = (1.2, [120.0, 0.0], 1e5);
+    let state = law.conservative(&Primitive { density: rho, velocity: v, pressure: p });
+    let supersonic = law.conservative(&Primitive { density: rho, velocity: [600.0, 0.0], pressure: p });
+    for (inflow, u0) in [(false, state), (true, supersonic)] {
+        let mut bcs = BoundaryConditions::new()
+            .with("y-", SlipWall::new(law))
+            .with("y+", SlipWall::new(law))
+            .with("x+", PressureOutlet::new(law, p, 300.0).unwrap());
+        bcs = if inflow {
+            bcs.with("x-", SupersonicInflow::new(law, supersonic).unwrap())
+        } else {
+            bcs.with("x-", FarField::new(law, rho, v, p).unwrap())
+        };
+        let mut dg = Dg::new(&mesh, law, Hllc::default(), WeakForm, bcs, gl(3, Parallelism::Serial)).unwrap();
+        let u = dg.project(|_| u0);
+        let mut du = vec![[0.0; 4]; u.len()];
+        dg.rhs(&u, 0.0, &mut du).unwrap();
+        // Relative to the flux-divergence scale (|v| + a) max|u| / h.
+        let scale = (600.0 + 350.0) * u0.iter().fold(0.0f64, |m, x| m.max(x.abs())) / (0.25 / 4.0);
+        let worst = du.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+        assert!(worst < 1e-12 * scale, "supersonic inflow {inflow}: {worst:e} of {scale:e}");
+    }
+}
