@@ -55,7 +55,7 @@ fn peers() {
 /// (Cartesian) and N = 2 (perturbed), the vortex N = 2 on the Cartesian
 /// levels of the `euler-vortex` quick tier, orders and pinned errors; the
 /// vortex errors at least 2x below the Gauss–Lobatto ones on the same
-/// meshes (measured 2.3-2.5x: the quadrature exact to degree 2N + 1).
+/// meshes (measured 2.33-2.55x: the quadrature exact to degree 2N + 1).
 #[test]
 fn gauss_legendre() {
     let gl = quick(&GaussLegendre, true);

@@ -48,7 +48,7 @@ pub struct HyperbolicOperator<const D: usize, const NV: usize, L, F, V> {
     /// The result of an added (not first) evaluation, before it is added.
     scratch: Vec<[f64; NV]>,
     /// The shape of the space it was built on: nodes, elements, degree,
-    /// interior and boundary faces, boundary tags.
+    /// interior and boundary faces, boundary tags, interpolated faces.
     shape: [usize; 7],
     /// Evaluations left that keep the pre-pass of the step's start
     /// ([`SpatialOperator::begin_step`] with [`super::PrePassFrequency::EveryStep`]).
@@ -472,8 +472,9 @@ where
     /// Returns [`DgError::InvalidState`] naming time, element, node and state
     /// if a state is inadmissible for the equation or the result is not
     /// finite. The error is deterministic, the same in serial and parallel
-    /// mode: the first inadmissible node in element order, else the first
-    /// element whose right-hand side is not finite.
+    /// mode: the first inadmissible node in element order, else (on
+    /// Gauss–Legendre nodes) the first inadmissible interpolated face state,
+    /// else the first element whose right-hand side is not finite.
     fn apply(
         &mut self,
         space: &DgSpace<D>,

@@ -32,7 +32,9 @@ pub enum NodeSet {
     /// face traces interpolated. The weak form only: flux differencing
     /// (which needs the diagonal-boundary SBP property of LGL), the viscous
     /// operator, artificial viscosity, subcell blending and the Zhang–Shu
-    /// limiter refuse such a space with an error.
+    /// limiter refuse such a space with an error, and so do the flow-field
+    /// diagnostics ([`crate::dg::diagnostics::FlowFields`], which lift
+    /// gradients with the viscous operator).
     GaussLegendre,
 }
 
@@ -69,7 +71,9 @@ pub struct DgOperators {
     pub d: DenseMatrix,
     /// Weak-form derivative $\hat D_{im} = -D_{mi} w_m / w_i$, row-major.
     pub d_weak: Vec<f64>,
-    /// Split-form derivative $2D - \operatorname{diag}(B)/w$, row-major.
+    /// Split-form derivative $2D - \operatorname{diag}(B)/w$, row-major
+    /// (meaningful on Gauss–Lobatto nodes only; computed by the same
+    /// formula on Gauss–Legendre nodes, where no such SBP form exists).
     pub d_split: Vec<f64>,
     /// $1 / w_0$ (= $1 / w_N$), the LGL surface lifting factor.
     pub inv_w_boundary: f64,
@@ -193,7 +197,9 @@ impl DgOperators {
         &self.d_weak
     }
 
-    /// The split-form derivative $2D - \operatorname{diag}(B)/w$, row-major.
+    /// The split-form derivative $2D - \operatorname{diag}(B)/w$, row-major
+    /// (Gauss–Lobatto nodes; not a summation-by-parts operator on
+    /// Gauss–Legendre nodes).
     pub fn d_split(&self) -> &[f64] {
         &self.d_split
     }

@@ -19,9 +19,13 @@
 //! face at $\xi_d = \pm 1$, and $J\mathbf a^d$ and $\mathbf x$ there are the
 //! interpolants of the volume values along the line normal to the face,
 //! $\sum_j \ell_j(\pm 1)\,(J\mathbf a^d)_j$: the traces the weak form's
-//! summation by parts needs for free-stream preservation, exact (so both
-//! sides agree) where the element map has degree $\le N$, as every
-//! multilinear element at $N \ge 1$.
+//! summation by parts needs for free-stream preservation. The volume metric
+//! terms there are the Gauss–Lobatto ones of the same degree, interpolated:
+//! one divergence-free polynomial whose normal component on a face depends
+//! on the face's geometry only, so both sides of a face agree (also in 3-D
+//! at $N = 1$, where the curl form on the nodes themselves would not);
+//! coordinates interpolate exactly where the element map has degree
+//! $\le N$, as every multilinear element at $N \ge 1$.
 //!
 //! Reference: D. A. Kopriva, *Metric identities and the discontinuous spectral
 //! element method on curvilinear meshes*, J. Sci. Comput. 26 (2006) 301–327.
@@ -400,8 +404,8 @@ impl<const D: usize> MeshGeometry<D> {
     }
 
     /// Largest mismatch between the normal and surface Jacobian computed from
-    /// side 0 and (negated) from side 1 of every interior face, for the
-    /// interpolated to the faces where the nodes do not contain them.
+    /// side 0 and (negated) from side 1 of every interior face (side 1's
+    /// interpolated to the face where the nodes do not contain it).
     pub fn face_normal_mismatch(&self, mesh: &UnstructuredMesh<D>) -> f64 {
         let nodes = &self.nodes;
         let t = TensorIndex::<D>::new(self.n);

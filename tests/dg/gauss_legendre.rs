@@ -247,3 +247,45 @@ fn compressible_boundary_conditions_keep_a_uniform_flow() {
         assert!(worst < 1e-12 * scale, "supersonic inflow {inflow}: {worst:e} of {scale:e}");
     }
 }
+
+/// Upwind advection of a linear field is exact on Gauss–Legendre nodes: on
+/// Gmsh meshes (faces of every orientation, 2-D quads and 3-D hexes) and
+/// perturbed quads and hexes, du/dt = -a·∇u at every node to round-off. A
+/// wrong trace line, side, face-node orientation or lifting weight breaks
+/// it. From N = 1 in 2-D (the Gauss rule integrates the bilinear-map
+/// products exactly) and N = 2 in 3-D (at N = 1 the trilinear metric terms
+/// are not degree 1: 4e-3 on box_hex). Measured on Gauss–Lobatto nodes for
+/// comparison: 1.2 (N = 1, 2-D) and 0.28 (N = 2, perturbed hexes), the
+/// under-integration of the LGL rule.
+#[test]
+fn a_linear_field_is_advected_exactly_on_gmsh_and_perturbed_meshes() {
+    use kinspray::dg::Dirichlet;
+    use kinspray::equations::LinearAdvection;
+    use kinspray::mesh::read_gmsh;
+    use kinspray::riemann::Upwind;
+    fn check<const D: usize>(mesh: &UnstructuredMesh<D>, what: &str, lowest: usize) {
+        let a: [f64; D] = std::array::from_fn(|d| [1.0, -0.6, 0.35][d]);
+        let g: [f64; D] = std::array::from_fn(|d| [0.7, 1.3, -0.9][d]);
+        let exact = move |x: &[f64; D], t: f64| [2.0 + (0..D).map(|d| g[d] * (x[d] - a[d] * t)).sum::<f64>()];
+        let rate: f64 = -(0..D).map(|d| a[d] * g[d]).sum::<f64>();
+        for p in lowest..=4 {
+            let bcs = BoundaryConditions::new().with_all(mesh.boundary_tags(), || Dirichlet(exact));
+            let mut dg =
+                Dg::new(mesh, LinearAdvection::new(a), Upwind, WeakForm, bcs, gl(p, Parallelism::Rayon)).unwrap();
+            let u = dg.project(|x| exact(x, 0.0));
+            let mut du = vec![[0.0]; u.len()];
+            dg.rhs(&u, 0.0, &mut du).unwrap();
+            let worst = du.iter().fold(0.0f64, |m, v| m.max((v[0] - rate).abs()));
+            assert!(worst < 1e-11, "{what} N={p}: |du/dt + a.grad u| = {worst:e}");
+        }
+    }
+    let data = |f: &str| std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(f);
+    let mut square: UnstructuredMesh<2> = read_gmsh(data("square_h0.25.msh")).unwrap();
+    check(&square, "gmsh square_h0.25", 1);
+    square.perturb(0.2, 5).unwrap();
+    check(&square, "perturbed gmsh square", 1);
+    check::<3>(&read_gmsh(data("box_hex.msh")).unwrap(), "gmsh box_hex", 2);
+    let mut hexes = CartesianMesh::<3>::cube(-1.0, 1.0, 3, false).build().unwrap();
+    hexes.perturb(0.25, 9).unwrap();
+    check(&hexes, "perturbed hexes", 2);
+}

@@ -337,6 +337,8 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, S: ViscositySen
         bcs: BoundaryConditions<D, NV>,
     ) -> Result<Self, DgError> {
         sensor.validate()?;
+        // Its residual and corner tables read face states at volume nodes.
+        space.require_face_nodes("artificial viscosity")?;
         let inner = ParabolicOperator::new(space, ConservedDiffusion(law.clone()), scheme, bcs)?;
         let (n, nn, ne) = (space.operators().n(), space.nodes_per_element(), space.n_elements());
         let w = space.operators().weights();
