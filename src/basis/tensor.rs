@@ -43,6 +43,30 @@ impl<const D: usize> TensorIndex<D> {
         self.n.pow(d as u32)
     }
 
+    /// Applies the one-dimensional $n \times n$ matrix `m` along every
+    /// direction to one element's values, `components` per node
+    /// (node-major, `len() * components` of them), in place: the tensor
+    /// interpolation from one node set to another of the same size.
+    pub(crate) fn apply_along_lines(&self, m: &crate::basis::DenseMatrix, values: &mut [f64], components: usize) {
+        let n = self.n;
+        let mut line = vec![0.0; n * components];
+        for d in 0..D {
+            let stride = self.stride(d);
+            for start in (0..self.len()).filter(|i| (i / stride).is_multiple_of(n)) {
+                for i in 0..n {
+                    for c in 0..components {
+                        line[i * components + c] =
+                            (0..n).map(|j| m.get(i, j) * values[(start + j * stride) * components + c]).sum();
+                    }
+                }
+                for i in 0..n {
+                    let at = (start + i * stride) * components;
+                    values[at..at + components].copy_from_slice(&line[i * components..(i + 1) * components]);
+                }
+            }
+        }
+    }
+
     /// Linear index of a multi-index.
     #[inline]
     pub fn linear(&self, idx: [usize; D]) -> usize {

@@ -213,7 +213,7 @@ where
         let n = super::kernel::Dynamic(space.ops.n());
         let nn = space.tensor.len();
         if space.interpolates_faces() {
-            let per = traces.len() / space.n_elements.max(1);
+            let per = 2 * D * space.tensor.face_len();
             traces.chunks_mut(per).enumerate().try_for_each(|(e, out)| self.element_traces(space, n, u, t, e, out))?;
         }
         du.chunks_mut(nn).enumerate().try_for_each(|(e, out)| self.element(space, n, u, face_flux, t, e, out))
@@ -368,19 +368,21 @@ where
         let cl = self.volume.cache_len();
         let ctx = ElementContext::new(e, &self.volume_cache[e * cl..(e + 1) * cl], space.affine[e]);
         self.volume.element(&self.law, &space.ops, n, ctx, ue, metric, out);
-        let lift = space.ops.inv_w_boundary;
         if space.interpolates_faces() {
             super::traces::lift_faces(space, n, e, face_flux, out);
-        }
-        for f in (0..2 * D).filter(|_| !space.interpolates_faces()) {
-            let slot = e * 2 * D + f;
-            let sign = space.gather_sign[slot] * lift;
-            let local = &space.local_face_nodes[f * fl..(f + 1) * fl];
-            for k in 0..fl {
-                let g = &face_flux[space.gather[slot * fl + k] as usize];
-                let o = &mut out[local[k] as usize];
-                for c in 0..NV {
-                    o[c] += sign * g[c];
+        } else {
+            // The face node alone, with 1/w_0.
+            let lift = space.ops.inv_w_boundary;
+            for f in 0..2 * D {
+                let slot = e * 2 * D + f;
+                let sign = space.gather_sign[slot] * lift;
+                let local = &space.local_face_nodes[f * fl..(f + 1) * fl];
+                for k in 0..fl {
+                    let g = &face_flux[space.gather[slot * fl + k] as usize];
+                    let o = &mut out[local[k] as usize];
+                    for c in 0..NV {
+                        o[c] += sign * g[c];
+                    }
                 }
             }
         }

@@ -152,14 +152,16 @@ impl DgOperators {
         self.node_set == NodeSet::GaussLobatto || self.degree == 0
     }
 
-    /// $\ell_j(-1)$ (`side` 0) or $\ell_j(+1)$ (`side` 1) for every node $j$.
-    pub fn face_interpolation(&self, side: usize) -> &[f64] {
-        &self.face_interpolation[side.min(1)]
+    /// $[\ell_j(-1), \ell_j(+1)]$ for every node $j$: the interpolation of a
+    /// line's nodal values to its face on side 0 and on side 1.
+    pub fn face_interpolation(&self) -> [&[f64]; 2] {
+        [&self.face_interpolation[0], &self.face_interpolation[1]]
     }
 
-    /// $\ell_j(\mp 1)/w_j$, the surface lifting onto node $j$ from the face on `side`.
-    pub fn face_lift(&self, side: usize) -> &[f64] {
-        &self.face_lift[side.min(1)]
+    /// $[\ell_j(-1)/w_j, \ell_j(+1)/w_j]$: the surface lifting onto node $j$
+    /// from the face on side 0 and on side 1.
+    pub fn face_lift(&self) -> [&[f64]; 2] {
+        [&self.face_lift[0], &self.face_lift[1]]
     }
 
     /// Nodes per direction.
@@ -254,7 +256,7 @@ mod tests {
             (1, vec![0.0], vec![0.0], vec![0.0])
         );
         assert_eq!(op.inv_w_boundary, 0.5);
-        assert_eq!((op.face_interpolation(0), op.face_lift(1)), (&[1.0][..], &[0.5][..]));
+        assert_eq!((op.face_interpolation()[0], op.face_lift()[1]), (&[1.0][..], &[0.5][..]));
         assert!(DgOperators::new(16).is_err());
         assert!(DgOperators::with_nodes(16, NodeSet::GaussLegendre).is_err());
     }
@@ -269,11 +271,12 @@ mod tests {
             let n = op.n();
             for k in 0..=p as i32 {
                 let f: Vec<f64> = op.nodes.iter().map(|x| x.powi(k)).collect();
-                let trace: [f64; 2] = std::array::from_fn(|s| (0..n).map(|j| op.face_interpolation(s)[j] * f[j]).sum());
+                let trace: [f64; 2] =
+                    std::array::from_fn(|s| (0..n).map(|j| op.face_interpolation()[s][j] * f[j]).sum());
                 assert!((trace[0] - (-1f64).powi(k)).abs() < 1e-12 && (trace[1] - 1.0).abs() < 1e-12, "p={p} k={k}");
                 for i in 0..n {
                     let mut v: f64 = (0..n).map(|m| op.d_weak[i * n + m] * f[m]).sum();
-                    v += op.face_lift(1)[i] * trace[1] - op.face_lift(0)[i] * trace[0];
+                    v += op.face_lift()[1][i] * trace[1] - op.face_lift()[0][i] * trace[0];
                     let exact = if k == 0 { 0.0 } else { k as f64 * op.nodes[i].powi(k - 1) };
                     assert!((v - exact).abs() < 1e-10 * (1.0 + exact.abs()), "p={p} k={k} i={i}: {v} vs {exact}");
                 }
@@ -282,8 +285,8 @@ mod tests {
         // LGL: the lifting vectors are 1/w_0 at the face node only.
         let op = DgOperators::new(4).unwrap();
         assert!(op.faces_are_nodes());
-        assert_eq!(op.face_lift(0)[0], op.inv_w_boundary);
-        assert!(op.face_lift(0)[1..].iter().all(|&v| v == 0.0));
-        assert_eq!(op.face_interpolation(1)[4], 1.0);
+        assert_eq!(op.face_lift()[0][0], op.inv_w_boundary);
+        assert!(op.face_lift()[0][1..].iter().all(|&v| v == 0.0));
+        assert_eq!(op.face_interpolation()[1][4], 1.0);
     }
 }

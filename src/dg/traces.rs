@@ -90,29 +90,12 @@ impl<const D: usize> DgSpace<D> {
         if !self.traced {
             return values.to_vec();
         }
-        let n = self.ops.n();
         let nn = self.tensor.len();
-        let closed = crate::quadrature::gauss_lobatto(n).map(|r| r.nodes).unwrap_or_default();
+        let closed = crate::quadrature::gauss_lobatto(self.ops.n()).map(|r| r.nodes).unwrap_or_default();
         let m = self.ops.basis.interpolation_matrix(&closed);
         let mut out = values.to_vec();
-        let mut line = vec![0.0; n * components];
         for element in out.chunks_mut(nn * components) {
-            let mut stride = 1;
-            for _ in 0..D {
-                for start in (0..nn).filter(|i| (i / stride) % n == 0) {
-                    for i in 0..n {
-                        for c in 0..components {
-                            line[i * components + c] =
-                                (0..n).map(|j| m.get(i, j) * element[(start + j * stride) * components + c]).sum();
-                        }
-                    }
-                    for i in 0..n {
-                        let at = (start + i * stride) * components;
-                        element[at..at + components].copy_from_slice(&line[i * components..(i + 1) * components]);
-                    }
-                }
-                stride *= n;
-            }
+            self.tensor.apply_along_lines(&m, element, components);
         }
         out
     }

@@ -31,7 +31,7 @@
 //! element method on curvilinear meshes*, J. Sci. Comput. 26 (2006) 301–327.
 
 use super::{MeshError, UnstructuredMesh};
-use crate::basis::{DenseMatrix, TensorIndex};
+use crate::basis::{DenseMatrix, LagrangeBasis, TensorIndex};
 
 /// Determinant of a small square matrix given as rows (nalgebra's closed
 /// forms for $D \le 3$).
@@ -74,28 +74,17 @@ pub struct MeshGeometry<const D: usize> {
     pub(crate) corners: Vec<[f64; D]>,
 }
 
-/// $\ell_j(\xi)$ for every node $j$ of `nodes` (product form; distinct nodes).
-pub(crate) fn lagrange_at(nodes: &[f64], xi: f64) -> Vec<f64> {
-    (0..nodes.len())
-        .map(|j| (0..nodes.len()).filter(|&k| k != j).map(|k| (xi - nodes[k]) / (nodes[j] - nodes[k])).product())
-        .collect()
-}
-
-/// Applies the one-dimensional matrix `m` ($n \times n$) along every
-/// direction of one element's nodal values `f`, in place.
-fn interpolate_tensor<const D: usize>(t: &TensorIndex<D>, n: usize, m: &DenseMatrix, f: &mut [f64]) {
-    let mut line = vec![0.0; n];
-    for dir in 0..D {
-        let s = t.stride(dir);
-        for start in (0..t.len()).filter(|l| t.multi(*l)[dir] == 0) {
-            for (i, v) in line.iter_mut().enumerate() {
-                *v = (0..n).map(|j| m.get(i, j) * f[start + j * s]).sum();
-            }
-            for (i, v) in line.iter().enumerate() {
-                f[start + i * s] = *v;
-            }
-        }
+/// $\ell_j(-1)$ and $\ell_j(+1)$ for every node $j$, the interpolation of a
+/// line of nodal values to its ends; `None` where the ends are nodes (the
+/// values there are read directly) or for a single node.
+fn end_interpolation(nodes: &[f64]) -> Result<Option<[Vec<f64>; 2]>, MeshError> {
+    let n = nodes.len();
+    if n == 1 || (nodes[0] == -1.0 && nodes[n - 1] == 1.0) {
+        return Ok(None);
     }
+    let basis =
+        LagrangeBasis::new(nodes).map_err(|e| MeshError::InvalidParameter { field: "nodes", reason: e.to_string() })?;
+    Ok(Some([basis.eval(-1.0), basis.eval(1.0)]))
 }
 
 /// `out = D_dir applied to f` on one element's nodal values.
@@ -258,8 +247,8 @@ impl<const D: usize> MeshGeometry<D> {
             }
         }
         let fl = t.face_len();
-        let ends_are_nodes = nodes.len() == 1 || (nodes[0] == -1.0 && nodes[nodes.len() - 1] == 1.0);
-        if !ends_are_nodes && D > 1 {
+        let trace = end_interpolation(nodes)?;
+        if trace.is_some() && D > 1 {
             // Nodes without the faces: the metric terms of the same degree on
             // Gauss-Lobatto nodes, interpolated. They form one polynomial of
             // degree N per direction that is divergence free (it vanishes at
@@ -267,46 +256,37 @@ impl<const D: usize> MeshGeometry<D> {
             // on these nodes too; and its normal component on a face depends
             // on the face's geometry only, so both sides of a face agree. The
             // curl form on these nodes directly would not (3-D at N = 1: 3e-3).
-            let n = nodes.len();
-            if let Ok(rule) = crate::quadrature::gauss_lobatto(n) {
-                let basis = crate::basis::LagrangeBasis::new(&rule.nodes).map_err(|_| MeshError::InvalidParameter {
-                    field: "nodes",
-                    reason: "repeated Gauss-Lobatto nodes".into(),
-                })?;
-                let closed = Self::new(mesh, &rule.nodes, &basis.differentiation_matrix())?;
-                let m = basis.interpolation_matrix(nodes);
-                let mut f = vec![0.0; nn];
-                for e in 0..ne {
-                    for i in 0..D {
-                        for c in 0..D {
-                            for (l, v) in f.iter_mut().enumerate() {
-                                *v = closed.metric[e * nn + l][i][c];
-                            }
-                            interpolate_tensor(&t, n, &m, &mut f);
-                            for (l, v) in f.iter().enumerate() {
-                                metric[e * nn + l][i][c] = *v;
-                            }
-                        }
-                    }
+            let invalid = |reason: String| MeshError::InvalidParameter { field: "nodes", reason };
+            let rule = crate::quadrature::gauss_lobatto(nodes.len()).map_err(|e| invalid(e.to_string()))?;
+            let basis = LagrangeBasis::new(&rule.nodes).map_err(|e| invalid(e.to_string()))?;
+            let closed = Self::new(mesh, &rule.nodes, &basis.differentiation_matrix())?;
+            let m = basis.interpolation_matrix(nodes);
+            let mut f: Vec<f64> = Vec::with_capacity(nn * D * D);
+            for e in 0..ne {
+                f.clear();
+                f.extend(closed.metric[e * nn..(e + 1) * nn].iter().flatten().flatten());
+                t.apply_along_lines(&m, &mut f, D * D);
+                for (l, v) in metric[e * nn..(e + 1) * nn].iter_mut().enumerate() {
+                    *v = std::array::from_fn(|i| std::array::from_fn(|c| f[l * D * D + i * D + c]));
                 }
             }
         }
-        let trace = [lagrange_at(nodes, -1.0), lagrange_at(nodes, 1.0)];
         let face_normal = |e: usize, f: usize, k: usize| -> ([f64; D], f64, [f64; D]) {
             let (d, s) = (f / 2, f % 2);
             let node = e * nn + t.face_to_volume(d, s, k);
             let sign = if s == 1 { 1.0 } else { -1.0 };
-            let (ja, p) = if ends_are_nodes {
-                (metric[node][d], x[node])
-            } else {
-                // Along the line through the face node, direction d.
-                let (first, stride) = (e * nn + t.face_to_volume(d, 0, k), t.stride(d));
-                let at = |j: usize| first + j * stride;
-                let l = &trace[s];
-                (
-                    std::array::from_fn(|c| (0..nodes.len()).map(|j| l[j] * metric[at(j)][d][c]).sum()),
-                    std::array::from_fn(|c| (0..nodes.len()).map(|j| l[j] * x[at(j)][c]).sum()),
-                )
+            let (ja, p) = match &trace {
+                None => (metric[node][d], x[node]),
+                Some(trace) => {
+                    // Along the line through the face node, direction d.
+                    let (first, stride) = (e * nn + t.face_to_volume(d, 0, k), t.stride(d));
+                    let at = |j: usize| first + j * stride;
+                    let l = &trace[s];
+                    (
+                        std::array::from_fn(|c| (0..nodes.len()).map(|j| l[j] * metric[at(j)][d][c]).sum()),
+                        std::array::from_fn(|c| (0..nodes.len()).map(|j| l[j] * x[at(j)][c]).sum()),
+                    )
+                }
             };
             let v: [f64; D] = std::array::from_fn(|c| sign * ja[c]);
             let len = v.iter().map(|a| a * a).sum::<f64>().sqrt();
@@ -407,10 +387,9 @@ impl<const D: usize> MeshGeometry<D> {
     /// side 0 and (negated) from side 1 of every interior face (side 1's
     /// interpolated to the face where the nodes do not contain it).
     pub fn face_normal_mismatch(&self, mesh: &UnstructuredMesh<D>) -> f64 {
-        let nodes = &self.nodes;
         let t = TensorIndex::<D>::new(self.n);
-        let ends_are_nodes = nodes.len() == 1 || (nodes[0] == -1.0 && nodes[nodes.len() - 1] == 1.0);
-        let trace = [lagrange_at(nodes, -1.0), lagrange_at(nodes, 1.0)];
+        // The nodes were accepted by `new`, so this cannot fail.
+        let trace = end_interpolation(&self.nodes).ok().flatten();
         let (nn, fl) = (t.len(), t.face_len());
         let mut worst: f64 = 0.0;
         for (i, fc) in mesh.interior_faces().iter().enumerate() {
@@ -419,13 +398,17 @@ impl<const D: usize> MeshGeometry<D> {
             for k in 0..fl {
                 let k1 = fc.orientation.map_node(k, self.n, D - 1);
                 let node = fc.elements[1] * nn + t.face_to_volume(d1, s1, k1);
-                let v1 = if ends_are_nodes {
-                    self.metric[node][d1].map(|a| -sign * a)
-                } else {
-                    let (first, stride) = (fc.elements[1] * nn + t.face_to_volume(d1, 0, k1), t.stride(d1));
-                    std::array::from_fn(|c| {
-                        -sign * (0..self.n).map(|j| trace[s1][j] * self.metric[first + j * stride][d1][c]).sum::<f64>()
-                    })
+                let v1 = match &trace {
+                    None => self.metric[node][d1].map(|a| -sign * a),
+                    Some(trace) => {
+                        let (first, stride) = (fc.elements[1] * nn + t.face_to_volume(d1, 0, k1), t.stride(d1));
+                        std::array::from_fn(|c| {
+                            -sign
+                                * (0..self.n)
+                                    .map(|j| trace[s1][j] * self.metric[first + j * stride][d1][c])
+                                    .sum::<f64>()
+                        })
+                    }
                 };
                 let s0 = self.interior_scale[i * fl + k];
                 for c in 0..D {

@@ -31,6 +31,10 @@ impl Study for Peers {
 /// The accuracy a run must reach.
 const TARGET: f64 = 1e-4;
 
+/// The issue's same-degree comparison points: degree, elements per
+/// direction, PyFR's L2(ρ) there (issue #12).
+const PYFR_SAME_DEGREE: [(usize, usize, f64); 2] = [(3, 40, 7.4e-5), (4, 20, 1.3e-4)];
+
 /// Meshes tried per degree, coarsest first, for the time to accuracy (the
 /// Lobatto lists start at the issue's comparison points, N = 3 on 40², N = 4
 /// on 20²; the Legendre ones lower, the scheme being about one degree more
@@ -116,20 +120,19 @@ fn peers(quick: bool) -> Result<StudyOutput, String> {
                 }
             }
             // The issue's same-degree comparison points (on the ladder, or run).
-            for (p, cells) in [(3, 40), (4, 20)] {
+            for (p, cells, pyfr) in PYFR_SAME_DEGREE {
                 let error = match ladder.iter().find(|r| (r.degree, r.cells) == (p, cells)) {
                     Some(r) => r.error,
                     None => pyfr_vortex_run(nodes, p, cells, PYFR_VORTEX_PERIOD, 1)?.error,
                 };
-                comparison.push((nodes, p, cells, error));
+                comparison.push((nodes, p, cells, error, pyfr));
             }
         }
         let _ = writeln!(
             md,
             "\nPyFR (issue #12): 1.4–1.9 s at N = 4 on 20²; best 2.5–3.0 s at N = 5 on 20² (5.1e-5).\n\n## Same degree, same mesh (t = 20, one thread)\n\n| nodes | N | mesh | kinspray L2(ρ) | PyFR L2(ρ) (issue) | ratio |\n|---|---:|---:|---:|---:|---:|"
         );
-        for (nodes, p, cells, error) in comparison {
-            let pyfr = if p == 3 { 7.4e-5 } else { 1.3e-4 };
+        for (nodes, p, cells, error, pyfr) in comparison {
             let _ = writeln!(md, "| {nodes} | {p} | {cells}² | {error:.2e} | {pyfr:.1e} | {:.2} |", error / pyfr);
         }
     }
