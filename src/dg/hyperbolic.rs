@@ -19,7 +19,7 @@
 //! (see `traces.rs`). Only volume integrals that say so
 //! ([`VolumeIntegral::supports_gauss_legendre`]: the weak form) are accepted there.
 
-use super::kernel::{KernelJob, LineLength, dispatch};
+use super::kernel::{KernelJob, LineLength, VectorJob, dispatch, vectorised};
 use super::space::check_cfl;
 use super::{
     Accumulate, BoundaryCondition, BoundaryConditions, BoundaryValue, DgError, DgSpace, ElementContext, Parallelism,
@@ -237,7 +237,8 @@ where
         } else {
             u
         };
-        let face_job = |(i, out): (usize, &mut [[f64; NV]])| self.face_fluxes(space, face_states, t, i, out);
+        let face_job =
+            |(i, out): (usize, &mut [[f64; NV]])| vectorised(FaceFluxes { op: self, space, u: face_states, t, i, out });
         match space.effective_parallelism() {
             Parallelism::Serial => face_flux.chunks_mut(fl).enumerate().for_each(face_job),
             Parallelism::Rayon => face_flux.par_chunks_mut(fl).enumerate().for_each(face_job),
@@ -256,7 +257,9 @@ where
         du: &mut [[f64; NV]],
     ) -> Result<(), DgError> {
         let nn = space.tensor.len();
-        let elem_job = |(e, out): (usize, &mut [[f64; NV]])| self.element(space, n, u, face_flux, t, e, out);
+        let elem_job = |(e, out): (usize, &mut [[f64; NV]])| {
+            vectorised(ElementJob { op: self, space, n, u, face_flux: Some(face_flux), t, e, out })
+        };
         match space.effective_parallelism() {
             Parallelism::Serial => du.chunks_mut(nn).enumerate().try_for_each(elem_job),
             Parallelism::Rayon => du.par_chunks_mut(nn).enumerate().try_for_each(elem_job),
@@ -273,7 +276,9 @@ where
         traces: &mut [[f64; NV]],
     ) -> Result<(), DgError> {
         let per = 2 * D * space.tensor.face_len();
-        let job = |(e, out): (usize, &mut [[f64; NV]])| self.element_traces(space, n, u, t, e, out);
+        let job = |(e, out): (usize, &mut [[f64; NV]])| {
+            vectorised(ElementJob { op: self, space, n, u, face_flux: None, t, e, out })
+        };
         match space.effective_parallelism() {
             Parallelism::Serial => traces.chunks_mut(per).enumerate().try_for_each(job),
             Parallelism::Rayon => traces.par_chunks_mut(per).enumerate().try_for_each(job),
@@ -311,7 +316,7 @@ where
     /// interior face `i`, or of boundary face `i - n_interior`, with the
     /// face states read from `u` through the space's face tables (the
     /// solution, or the traces on Gauss–Legendre spaces).
-    #[inline]
+    #[inline(always)]
     fn face_fluxes(&self, space: &DgSpace<D>, u: &[[f64; NV]], t: f64, i: usize, out: &mut [[f64; NV]]) {
         let fl = out.len();
         let g = &space.geometry;
@@ -449,6 +454,61 @@ where
     }
 }
 
+/// One element's work as a job for [`vectorised`]: its right-hand side
+/// (given the face fluxes) or its face traces.
+struct ElementJob<'a, const D: usize, const NV: usize, L, F, V, N> {
+    op: &'a HyperbolicOperator<D, NV, L, F, V>,
+    space: &'a DgSpace<D>,
+    n: N,
+    u: &'a [[f64; NV]],
+    /// `Some(face fluxes)`: the right-hand side; `None`: the traces.
+    face_flux: Option<&'a [[f64; NV]]>,
+    t: f64,
+    e: usize,
+    out: &'a mut [[f64; NV]],
+}
+
+impl<const D: usize, const NV: usize, L, F, V, N> VectorJob for ElementJob<'_, D, NV, L, F, V, N>
+where
+    L: ConservationLaw<D, NV>,
+    F: NumericalFlux<D, NV, L>,
+    V: VolumeIntegral<D, NV, L>,
+    N: LineLength,
+{
+    type Output = Result<(), DgError>;
+    #[inline(always)]
+    fn run(self) -> Self::Output {
+        let Self { op, space, n, u, face_flux, t, e, out } = self;
+        match face_flux {
+            Some(face_flux) => op.element(space, n, u, face_flux, t, e, out),
+            None => op.element_traces(space, n, u, t, e, out),
+        }
+    }
+}
+
+/// One face's numerical fluxes as a job for [`vectorised`].
+struct FaceFluxes<'a, const D: usize, const NV: usize, L, F, V> {
+    op: &'a HyperbolicOperator<D, NV, L, F, V>,
+    space: &'a DgSpace<D>,
+    u: &'a [[f64; NV]],
+    t: f64,
+    i: usize,
+    out: &'a mut [[f64; NV]],
+}
+
+impl<const D: usize, const NV: usize, L, F, V> VectorJob for FaceFluxes<'_, D, NV, L, F, V>
+where
+    L: ConservationLaw<D, NV>,
+    F: NumericalFlux<D, NV, L>,
+    V: VolumeIntegral<D, NV, L>,
+{
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        self.op.face_fluxes(self.space, self.u, self.t, self.i, self.out)
+    }
+}
+
 /// The first node (in element order) whose state `law` rejects.
 fn first_inadmissible<const D: usize, const NV: usize, L: ConservationLaw<D, NV>>(
     law: &L,
@@ -557,5 +617,77 @@ where
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::dg::kernel::{set_wide_registers, wide_registers};
+    use crate::dg::{BoundaryConditions, Dg, DgParams, FluxDifferencing, NodeSet, Parallelism, WeakForm};
+    use crate::equations::{ConservationLaw, Euler, Primitive};
+    use crate::gas::IdealGas;
+    use crate::mesh::CartesianMesh;
+    use crate::riemann::{Hllc, Ranocha, Rusanov};
+
+    fn state<const D: usize, const NV: usize>(law: &Euler<D>, x: &[f64; D]) -> [f64; NV]
+    where
+        Euler<D>: ConservationLaw<D, NV>,
+    {
+        let s: f64 = x.iter().enumerate().map(|(d, v)| (6.0 * v + d as f64).sin()).sum();
+        law.conservative(&Primitive {
+            density: 1.2 + 0.3 * s / D as f64,
+            velocity: std::array::from_fn(|d| 250.0 * (4.0 * x[d] + 0.5).cos()),
+            pressure: 1e5 * (1.0 + 0.2 * s / D as f64),
+        })
+    }
+
+    /// The right-hand side through `vectorised` on its AVX2/FMA path and on
+    /// the as-built path, bitwise (on a processor without AVX2 both runs take
+    /// the as-built path and the test says nothing more than determinism).
+    #[test]
+    fn the_wide_register_path_is_bitwise_the_as_built_one() {
+        fn both<const D: usize, const NV: usize>(degree: usize, nodes: NodeSet, split: bool)
+        where
+            Euler<D>: ConservationLaw<D, NV>,
+        {
+            let mut mesh = CartesianMesh::<D>::cube(0.0, 1.0, 3, true).build().unwrap();
+            mesh.perturb(0.2, 5).unwrap();
+            let law = Euler::<D>::new(IdealGas::AIR);
+            let params = DgParams { degree, parallelism: Parallelism::Serial, nodes };
+            let run = |wide: bool| {
+                set_wide_registers(wide);
+                let du = if split {
+                    let vol = FluxDifferencing(Ranocha);
+                    let mut dg = Dg::new(&mesh, law, Hllc::default(), vol, BoundaryConditions::new(), params).unwrap();
+                    let u = dg.project(|x| state(&law, x));
+                    let mut du = vec![[0.0; NV]; u.len()];
+                    dg.rhs(&u, 0.0, &mut du).unwrap();
+                    du
+                } else {
+                    let mut dg = Dg::new(&mesh, law, Rusanov, WeakForm, BoundaryConditions::new(), params).unwrap();
+                    let u = dg.project(|x| state(&law, x));
+                    let mut du = vec![[0.0; NV]; u.len()];
+                    dg.rhs(&u, 0.0, &mut du).unwrap();
+                    du
+                };
+                set_wide_registers(true);
+                du
+            };
+            let (wide, narrow) = (run(true), run(false));
+            for (i, (a, b)) in wide.iter().zip(&narrow).enumerate() {
+                for k in 0..NV {
+                    assert_eq!(a[k].to_bits(), b[k].to_bits(), "D = {D}, N = {degree}, {nodes:?}, node {i}, {k}");
+                }
+            }
+        }
+        println!("wide registers available: {}", wide_registers());
+        for degree in [1, 3, 7] {
+            both::<2, 4>(degree, NodeSet::GaussLobatto, false);
+            both::<2, 4>(degree, NodeSet::GaussLegendre, false);
+            both::<2, 4>(degree, NodeSet::GaussLobatto, true);
+        }
+        both::<3, 5>(2, NodeSet::GaussLobatto, false);
+        both::<3, 5>(2, NodeSet::GaussLegendre, false);
+        both::<3, 5>(3, NodeSet::GaussLobatto, true);
     }
 }

@@ -71,3 +71,65 @@ pub(crate) fn for_each_line<const D: usize>(n: usize, mut f: impl FnMut(usize, u
         stride *= n;
     }
 }
+
+/// A kernel call that [`vectorised`] may compile for wider registers: one
+/// element's or one face's work. Implementations mark [`VectorJob::run`]
+/// `#[inline(always)]`, and everything hot below it is `#[inline(always)]`
+/// too, so the whole body is compiled inside the target-feature function
+/// (a closure could not be forced inline there, and one that is not runs
+/// as built).
+pub(crate) trait VectorJob {
+    /// What the job returns.
+    type Output;
+    /// Runs the job.
+    fn run(self) -> Self::Output;
+}
+
+/// Runs `job` compiled for AVX2 and FMA (x86-64-v3) when the processor has
+/// them, else as the crate was built (x86-64 builds default to SSE2).
+///
+/// The element, face and trace passes call their per-element and per-face
+/// kernels through this, so a library built for any x86-64 uses the wider
+/// registers where they exist. The results are bitwise the same on both
+/// paths: Rust never contracts `a * b + c` into a fused multiply–add, so
+/// enabling FMA only changes how explicit `mul_add` calls are executed
+/// (correctly rounded either way), and vectorisation does not reorder
+/// floating-point operations. The detection is a cached flag test.
+#[inline(always)]
+pub(crate) fn vectorised<J: VectorJob>(job: J) -> J::Output {
+    #[cfg(target_arch = "x86_64")]
+    if wide_registers() {
+        #[target_feature(enable = "avx2,fma")]
+        fn v3<J: VectorJob>(job: J) -> J::Output {
+            job.run()
+        }
+        // SAFETY: `v3` only requires AVX2 and FMA, which `wide_registers` detected.
+        #[allow(unsafe_code)]
+        return unsafe { v3(job) };
+    }
+    job.run()
+}
+
+/// Whether [`vectorised`] takes its AVX2 and FMA path (x86-64 processors that
+/// have both, unless [`set_wide_registers`] turned it off).
+#[inline(always)]
+pub(crate) fn wide_registers() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        !NARROW.load(std::sync::atomic::Ordering::Relaxed)
+            && std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    false
+}
+
+/// Set to keep [`vectorised`] on the as-built path (the bitwise test).
+static NARROW: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Lets [`vectorised`] use AVX2 and FMA where the processor has them
+/// (`true`, the default) or not; for the test that both paths agree bitwise.
+#[cfg(test)]
+pub(crate) fn set_wide_registers(on: bool) {
+    NARROW.store(!on, std::sync::atomic::Ordering::Relaxed);
+}

@@ -443,7 +443,7 @@ impl<const D: usize> DgSpace<D> {
     /// [`DgError::InvalidState`] at the first node of element `e` (states
     /// `ue`) whose result in `out` is not finite, with `reason`; one
     /// branch-free pass, a search only on failure.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn check_finite_element<const NV: usize>(
         &self,
         t: f64,
@@ -452,7 +452,7 @@ impl<const D: usize> DgSpace<D> {
         out: &[[f64; NV]],
         reason: &str,
     ) -> Result<(), DgError> {
-        if !out.iter().flatten().fold(true, |ok, v| ok & v.is_finite())
+        if !out.iter().flatten().fold(true, |ok, v| ok & (v.abs() <= f64::MAX))
             && let Some(i) = out.iter().position(|o| o.iter().any(|v| !v.is_finite()))
         {
             return Err(self.state_error(t, e, i, &ue[i], reason.into()));

@@ -154,10 +154,11 @@ pub trait VolumeIntegral<const D: usize, const NV: usize, L: ConservationLaw<D, 
 /// The standard weak-form volume integral, $\sum_m \hat D_{im} \tilde{\mathbf F}^d_m$
 /// with $\tilde{\mathbf F}^d = \mathbf F\,J\mathbf a^d$.
 ///
-/// Evaluated node by node: the contravariant fluxes of node $m$ (one call of
-/// [`ConservationLaw::flux_contravariant`], so the pressure of an Euler state
-/// is computed once, not once per direction) are scattered along the $D$
-/// lines through $m$, column $m$ of $\hat D$. No scratch storage.
+/// Evaluated line by line along direction 0: the contravariant fluxes of
+/// the line's nodes (one call of [`ConservationLaw::flux_contravariant`]
+/// per node, so the pressure of an Euler state is computed once, not once
+/// per direction) go to a line buffer on the stack, then to every node
+/// they reach along each direction.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct WeakForm;
 
@@ -189,11 +190,17 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> VolumeIntegral<
 
 /// Adds $\sum_d \sum_m s\,C_{im}\tilde{\mathbf F}^d_m$ (along each direction
 /// $d$, $m$ running over the line through $i$) of one element to `out`, for
-/// the row-major $n \times n$ matrix `c` and the scale `s`: node by node,
-/// the contravariant fluxes of node $m$ (one call of
-/// [`ConservationLaw::flux_contravariant`]) are scattered along the $D$
-/// lines through $m$, column $m$ of $C$. The weak form with $C = \hat D$;
-/// the fused subcell blend with $(1-\alpha)\hat D + \alpha B$.
+/// the row-major $n \times n$ matrix `c` and the scale `s`. The weak form
+/// with $C = \hat D$; the fused subcell blend with $(1-\alpha)\hat D + \alpha B$.
+///
+/// Line by line along direction 0 (contiguous nodes): the contravariant
+/// fluxes of the line's $n$ nodes (one call of
+/// [`ConservationLaw::flux_contravariant`] each) go to a line buffer; the
+/// direction-0 term of each node of the line is a dot product accumulated
+/// in registers, and the term of direction $d \ge 1$ adds
+/// $s\,C_{i m_d}$ times the whole buffer to the parallel line $i$ steps
+/// away along $d$ (a contiguous update). No store waits on the one before
+/// it, as a node-by-node scatter along direction 0 does.
 #[inline(always)]
 pub(crate) fn scatter_nodal_fluxes<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, N: LineLength>(
     law: &L,
@@ -207,27 +214,43 @@ pub(crate) fn scatter_nodal_fluxes<const D: usize, const NV: usize, L: Conservat
     let n = n.get();
     let nn = n.pow(D as u32);
     let (u, metric, out, c) = (&u[..nn], &metric[..nn], &mut out[..nn], &c[..n * n]);
-    // Explicit loops rather than a node closure: a closure that is not inlined
+    let mut g = [[[0.0; NV]; D]; MAX_DEGREE + 1];
+    let g = &mut g[..n];
+    // Explicit loops rather than closures: a closure that is not inlined
     // would see `n` as a run-time value and lose the unrolling.
-    let (n1, n2) = (if D > 1 { n } else { 1 }, if D > 2 { n } else { 1 });
-    for i2 in 0..n2 {
-        for i1 in 0..n1 {
-            for i0 in 0..n {
-                let m = i0 + n * (i1 + n * i2);
-                let g = law.flux_contravariant(&u[m], &metric[m]);
-                let mut stride = 1;
-                for (d, md) in [i0, i1, i2].into_iter().enumerate().take(D) {
-                    let base = m - md * stride;
-                    for i in 0..n {
-                        let w = scale * c[i * n + md];
-                        let o = &mut out[base + i * stride];
-                        for k in 0..NV {
-                            o[k] += w * g[d][k];
-                        }
-                    }
-                    stride *= n;
+    for line in 0..nn / n {
+        let start = line * n;
+        for (m, gm) in g.iter_mut().enumerate() {
+            *gm = law.flux_contravariant(&u[start + m], &metric[start + m]);
+        }
+        for i in 0..n {
+            let mut acc = [0.0; NV];
+            for (m, gm) in g.iter().enumerate() {
+                let w = c[i * n + m];
+                for k in 0..NV {
+                    acc[k] += w * gm[0][k];
                 }
             }
+            let o = &mut out[start + i];
+            for k in 0..NV {
+                o[k] += scale * acc[k];
+            }
+        }
+        let (mut stride, mut rest) = (n, line);
+        for d in 1..D {
+            let md = rest % n;
+            rest /= n;
+            let base = start - md * stride;
+            for i in 0..n {
+                let w = scale * c[i * n + md];
+                let o = &mut out[base + i * stride..base + i * stride + n];
+                for (om, gm) in o.iter_mut().zip(g.iter()) {
+                    for k in 0..NV {
+                        om[k] += w * gm[d][k];
+                    }
+                }
+            }
+            stride *= n;
         }
     }
 }

@@ -265,6 +265,12 @@ pub(crate) fn growth_bound(y0: &[f64], factor: Option<f64>) -> (f64, f64) {
 
 /// Finite check and growth check in one pass: `bound` is `(initial, limit)`.
 pub(crate) fn check_bounded(time: f64, y: &[f64], bound: (f64, f64)) -> Result<(), OdeError> {
+    // Fast path, a comparison per value that vectorises (a running maximum
+    // does not): every |y_i| finite and within the limit. NaN fails it.
+    let within = bound.1.min(f64::MAX);
+    if y.iter().fold(true, |ok, v| ok & (v.abs() <= within)) {
+        return Ok(());
+    }
     let (ok, norm) = y.iter().fold((true, 0.0f64), |(ok, m), v| (ok & v.is_finite(), m.max(v.abs())));
     if !ok && let Some(index) = y.iter().position(|v| !v.is_finite()) {
         return Err(OdeError::NonFinite { time, index, value: y[index] });

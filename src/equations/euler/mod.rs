@@ -332,6 +332,19 @@ impl<const D: usize> Euler<D> {
     }
 }
 
+/// $p = (\gamma - 1)(\rho E - \tfrac12|\rho\mathbf v|^2\,\rho^{-1})$ and $\rho^{-1}$,
+/// with one division: the form every flux and wave speed of [`Euler`] uses
+/// (it may differ from [`Euler::pressure`], which divides, in the last bit).
+#[inline(always)]
+fn pressure_and_inverse_density<T: Real, const D: usize, const NV: usize>(gamma: f64, u: &[T; NV]) -> (T, T) {
+    let inv = T::one() / u[0];
+    let mut m2 = T::zero();
+    for d in 0..D {
+        m2 += u[1 + d] * u[1 + d];
+    }
+    (T::c(gamma - 1.0) * (u[D + 1] - T::c(0.5) * m2 * inv), inv)
+}
+
 /// $\mathbf F(\mathbf u)\,\mathbf n$ given the pressure `p` and `inv` $= 1/\rho$.
 #[inline(always)]
 fn flux_along<T: Real, const D: usize, const NV: usize>(u: &[T; NV], n: &[T; D], p: T, inv: T) -> [T; NV] {
@@ -358,41 +371,33 @@ impl<const D: usize, const NV: usize> ConservationLaw<D, NV> for Euler<D> {
         std::array::from_fn(|i| if i == D + 1 { "total_energy" } else { names[i] })
     }
 
+    /// One division: the pressure from $1/\rho$ ([`pressure_and_inverse_density`]).
     #[inline(always)]
     fn flux<T: Real>(&self, u: &[T; NV], n: &[T; D]) -> [T; NV] {
-        let p = self.pressure(u);
-        flux_along(u, n, p, T::one() / u[0])
+        let (p, inv) = pressure_and_inverse_density::<T, D, NV>(self.gamma(), u);
+        flux_along(u, n, p, inv)
     }
 
-    /// One division and one pressure for all `D` directions (the pressure from
-    /// $1/\rho$, so it may differ from [`Euler::pressure`] in the last bit).
+    /// One division and one pressure for all `D` directions, bitwise
+    /// [`Self::flux`] along each.
     #[inline(always)]
     fn flux_contravariant<T: Real>(&self, u: &[T; NV], metric: &[[T; D]; D]) -> [[T; NV]; D] {
-        let inv = T::one() / u[0];
-        let mut m2 = T::zero();
-        for d in 0..D {
-            m2 += u[1 + d] * u[1 + d];
-        }
-        let p = T::c(self.gamma() - 1.0) * (u[D + 1] - T::c(0.5) * m2 * inv);
+        let (p, inv) = pressure_and_inverse_density::<T, D, NV>(self.gamma(), u);
         std::array::from_fn(|d| flux_along(u, &metric[d], p, inv))
     }
 
     /// $\mathbf v = \rho\mathbf v/\rho$ and $c = \sqrt{\gamma p/\rho}$ (one division, one root).
     #[inline(always)]
     fn wave_speed_parts<T: Real>(&self, u: &[T; NV]) -> Option<([T; D], T)> {
-        let inv = T::one() / u[0];
-        let mut m2 = T::zero();
-        for d in 0..D {
-            m2 += u[1 + d] * u[1 + d];
-        }
-        let p = T::c(self.gamma() - 1.0) * (u[D + 1] - T::c(0.5) * m2 * inv);
+        let (p, inv) = pressure_and_inverse_density::<T, D, NV>(self.gamma(), u);
         Some((std::array::from_fn(|d| u[1 + d] * inv), (T::c(self.gamma()) * p * inv).sqrt()))
     }
 
+    /// $|\mathbf v\cdot\mathbf n| + c\,|\mathbf n|$ with the pressure and $1/\rho$
+    /// of [`Self::flux`] (so a numerical flux that calls both shares them).
     #[inline(always)]
     fn max_wave_speed<T: Real>(&self, u: &[T; NV], n: &[T; D]) -> T {
-        let p = self.pressure(u);
-        let inv = T::one() / u[0];
+        let (p, inv) = pressure_and_inverse_density::<T, D, NV>(self.gamma(), u);
         let mut mn = T::zero();
         let mut nn = T::zero();
         for d in 0..D {
@@ -408,9 +413,10 @@ impl<const D: usize, const NV: usize> ConservationLaw<D, NV> for Euler<D> {
     fn check_state<T: Real>(&self, u: &[T; NV]) -> Result<(), StateError> {
         // p > 0 with ρ > 0 is 2ρ(ρE) > |ρv|²: no division on the fast path. A state
         // that fails it gets the exact checks of `primitive`, which name the reason.
-        let finite = u.iter().fold(true, |ok, v| ok & v.is_finite());
+        // v - v is +0 for a finite v and NaN otherwise: one sum, no branch per value.
+        let zero = u.iter().fold(0.0, |acc, v| acc + (v.value() - v.value()));
         let (rho, m2) = (u[0].value(), (1..=D).map(|d| u[d].value() * u[d].value()).sum::<f64>());
-        if finite && rho > 0.0 && 2.0 * rho * u[D + 1].value() > m2 {
+        if zero == 0.0 && rho > 0.0 && 2.0 * rho * u[D + 1].value() > m2 {
             return Ok(());
         }
         self.primitive(u).map(|_| ())
