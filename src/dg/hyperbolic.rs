@@ -622,6 +622,7 @@ where
 
 #[cfg(test)]
 mod tests {
+    use super::HyperbolicOperator;
     use crate::dg::kernel::{set_wide_registers, wide_registers};
     use crate::dg::{BoundaryConditions, Dg, DgParams, FluxDifferencing, NodeSet, Parallelism, WeakForm};
     use crate::equations::{ConservationLaw, Euler, Primitive};
@@ -639,6 +640,14 @@ mod tests {
             velocity: std::array::from_fn(|d| 250.0 * (4.0 * x[d] + 0.5).cos()),
             pressure: 1e5 * (1.0 + 0.2 * s / D as f64),
         })
+    }
+
+    fn assert_bitwise<const NV: usize>(wide: &[[f64; NV]], narrow: &[[f64; NV]], case: &str) {
+        for (i, (a, b)) in wide.iter().zip(narrow).enumerate() {
+            for k in 0..NV {
+                assert_eq!(a[k].to_bits(), b[k].to_bits(), "{case}, node {i}, variable {k}");
+            }
+        }
     }
 
     /// The right-hand side through `vectorised` on its AVX2/FMA path and on
@@ -673,12 +682,7 @@ mod tests {
                 set_wide_registers(true);
                 du
             };
-            let (wide, narrow) = (run(true), run(false));
-            for (i, (a, b)) in wide.iter().zip(&narrow).enumerate() {
-                for k in 0..NV {
-                    assert_eq!(a[k].to_bits(), b[k].to_bits(), "D = {D}, N = {degree}, {nodes:?}, node {i}, {k}");
-                }
-            }
+            assert_bitwise(&run(true), &run(false), &format!("D = {D}, N = {degree}, {nodes:?}"));
         }
         println!("wide registers available: {}", wide_registers());
         for degree in [1, 3, 7] {
@@ -689,5 +693,43 @@ mod tests {
         both::<3, 5>(2, NodeSet::GaussLobatto, false);
         both::<3, 5>(2, NodeSet::GaussLegendre, false);
         both::<3, 5>(3, NodeSet::GaussLobatto, true);
+    }
+
+    /// The same for Navier–Stokes (the viscous operator's gradient and
+    /// divergence element passes run through `vectorised` too), BR1 and LDG.
+    #[test]
+    fn the_wide_register_path_is_bitwise_the_as_built_one_for_navier_stokes() {
+        use crate::dg::{DgSpace, ParabolicOperator, Semidiscretization, ViscousScheme};
+        use crate::equations::NavierStokes;
+        use crate::gas::Sutherland;
+        fn both<const D: usize, const NV: usize>(degree: usize, scheme: ViscousScheme)
+        where
+            Euler<D>: ConservationLaw<D, NV>,
+            NavierStokes<D, Sutherland>: crate::equations::DiffusiveLaw<D, NV>,
+        {
+            let mut mesh = CartesianMesh::<D>::cube(0.0, 1e-3, 3, true).build().unwrap();
+            mesh.perturb(0.2, 3).unwrap();
+            let ns = NavierStokes::<D, _>::new(IdealGas::AIR, 0.72, Sutherland::AIR).unwrap();
+            let euler = *ns.euler();
+            let params = DgParams { degree, parallelism: Parallelism::Serial, ..Default::default() };
+            let space = DgSpace::new(&mesh, params).unwrap();
+            let u = space.project(|x| state(&euler, &x.map(|v| v * 1e3)));
+            let run = |wide: bool| {
+                set_wide_registers(wide);
+                let hyp = HyperbolicOperator::new(&space, euler, Rusanov, WeakForm, BoundaryConditions::new()).unwrap();
+                let visc = ParabolicOperator::new(&space, ns, scheme, BoundaryConditions::new()).unwrap();
+                let mut semi = Semidiscretization::from_operator(space.clone(), hyp).with_operator(visc);
+                let mut du = vec![[0.0; NV]; u.len()];
+                semi.rhs(&u, 0.0, &mut du).unwrap();
+                set_wide_registers(true);
+                du
+            };
+            assert_bitwise(&run(true), &run(false), &format!("D = {D}, N = {degree}, {scheme}"));
+        }
+        for scheme in [ViscousScheme::Br1, ViscousScheme::Ldg] {
+            both::<2, 4>(3, scheme);
+            both::<2, 4>(6, scheme);
+            both::<3, 5>(2, scheme);
+        }
     }
 }

@@ -125,6 +125,7 @@ pub(crate) fn wide_registers() -> bool {
 }
 
 /// Set to keep [`vectorised`] on the as-built path (the bitwise test).
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 static NARROW: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
 /// Lets [`vectorised`] use AVX2 and FMA where the processor has them

@@ -6,7 +6,7 @@
 
 use super::gradient::for_each_chunk;
 use super::{LDG_BOUNDARY_PENALTY, ParabolicOperator, ViscousScheme};
-use crate::dg::kernel::{KernelJob, LineLength, dispatch};
+use crate::dg::kernel::{KernelJob, LineLength, VectorJob, dispatch, vectorised};
 use crate::dg::{DgError, DgSpace};
 use crate::equations::{DiffusiveLaw, normal_viscous_flux};
 
@@ -128,9 +128,27 @@ impl<const D: usize, const NV: usize> KernelJob for Divergence<'_, D, NV> {
         let Divergence { space, flux, face_flux, acc } = self;
         let nn = space.nodes_per_element();
         for_each_chunk(space.effective_parallelism(), acc, nn, |e, out| {
-            element(space, n, e, flux, face_flux, out);
+            vectorised(DivergenceElement { space, n, e, flux, face_flux, out });
             Ok(())
         })
+    }
+}
+
+/// One element's divergence as a job for [`vectorised`].
+struct DivergenceElement<'a, const D: usize, const NV: usize, N> {
+    space: &'a DgSpace<D>,
+    n: N,
+    e: usize,
+    flux: &'a [[[f64; NV]; D]],
+    face_flux: &'a [[f64; NV]],
+    out: &'a mut [[f64; NV]],
+}
+
+impl<const D: usize, const NV: usize, N: LineLength> VectorJob for DivergenceElement<'_, D, NV, N> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        element(self.space, self.n, self.e, self.flux, self.face_flux, self.out)
     }
 }
 

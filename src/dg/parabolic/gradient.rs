@@ -3,7 +3,7 @@
 //! $\mathbf q$ element by element (see [`super`] for the formulas).
 
 use super::{ParabolicOperator, ViscousScheme};
-use crate::dg::kernel::{KernelJob, LineLength, dispatch};
+use crate::dg::kernel::{KernelJob, LineLength, VectorJob, dispatch, vectorised};
 use crate::dg::{DgError, DgSpace, Parallelism};
 use crate::equations::DiffusiveLaw;
 use rayon::prelude::*;
@@ -99,15 +99,31 @@ impl<const D: usize, const NV: usize> KernelJob for Gradient<'_, D, NV> {
     fn run<N: LineLength>(self, n: N) -> Self::Output {
         let Gradient { space, w, face_w, grad } = self;
         let nn = space.nodes_per_element();
+        let job =
+            |(e, out): (usize, &mut [[[f64; NV]; D]])| vectorised(GradientElement { space, n, e, w, face_w, out });
         match space.effective_parallelism() {
-            Parallelism::Serial => {
-                grad.chunks_mut(nn).enumerate().for_each(|(e, out)| element(space, n, e, w, face_w, out))
-            }
-            Parallelism::Rayon => {
-                grad.par_chunks_mut(nn).enumerate().for_each(|(e, out)| element(space, n, e, w, face_w, out))
-            }
+            Parallelism::Serial => grad.chunks_mut(nn).enumerate().for_each(job),
+            Parallelism::Rayon => grad.par_chunks_mut(nn).enumerate().for_each(job),
         }
         Ok(())
+    }
+}
+
+/// One element's lifted gradient as a job for [`vectorised`].
+struct GradientElement<'a, const D: usize, const NV: usize, N> {
+    space: &'a DgSpace<D>,
+    n: N,
+    e: usize,
+    w: &'a [[f64; NV]],
+    face_w: &'a [[f64; NV]],
+    out: &'a mut [[[f64; NV]; D]],
+}
+
+impl<const D: usize, const NV: usize, N: LineLength> VectorJob for GradientElement<'_, D, NV, N> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        element(self.space, self.n, self.e, self.w, self.face_w, self.out)
     }
 }
 
