@@ -642,6 +642,10 @@ mod tests {
         })
     }
 
+    /// The switch is global: each test that flips it holds this lock, so two
+    /// such tests running in parallel cannot change each other's path.
+    static SWITCH: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
     fn assert_bitwise<const NV: usize>(wide: &[[f64; NV]], narrow: &[[f64; NV]], case: &str) {
         for (i, (a, b)) in wide.iter().zip(narrow).enumerate() {
             for k in 0..NV {
@@ -684,6 +688,7 @@ mod tests {
             };
             assert_bitwise(&run(true), &run(false), &format!("D = {D}, N = {degree}, {nodes:?}"));
         }
+        let _switch = SWITCH.lock().unwrap_or_else(|e| e.into_inner());
         println!("wide registers available: {}", wide_registers());
         for degree in [1, 3, 7] {
             both::<2, 4>(degree, NodeSet::GaussLobatto, false);
@@ -693,6 +698,74 @@ mod tests {
         both::<3, 5>(2, NodeSet::GaussLobatto, false);
         both::<3, 5>(2, NodeSet::GaussLegendre, false);
         both::<3, 5>(3, NodeSet::GaussLobatto, true);
+    }
+
+    /// The same with boundary faces (slip walls on a box, not periodic), plain
+    /// and with subcell finite-volume blending (a fixed factor under the split
+    /// form, the indicator's factor under the weak form): the boundary
+    /// conditions and the blending run inside the vectorised passes.
+    #[test]
+    fn the_wide_register_path_is_bitwise_the_as_built_one_on_walls_with_blending() {
+        use crate::dg::boundary_conditions::SlipWall;
+        use crate::dg::shock_capturing::{DensityTimesPressure, FixedBlending, HennemannGassner, SubcellBlending};
+        fn both<const D: usize, const NV: usize>(degree: usize, nodes: NodeSet)
+        where
+            Euler<D>: ConservationLaw<D, NV>,
+        {
+            let mut mesh = CartesianMesh::<D>::cube(0.0, 1.0, 3, false).build().unwrap();
+            mesh.perturb(0.2, 7).unwrap();
+            let law = Euler::<D>::new(IdealGas::AIR);
+            let params = DgParams { degree, parallelism: Parallelism::Serial, nodes };
+            let bcs = || BoundaryConditions::new().with_all(mesh.boundary_tags(), || SlipWall::new(law));
+            // A jump in density and pressure across x = 0.45 so the indicator blends.
+            let jump = |x: &[f64; D]| {
+                let mut u: [f64; NV] = state(&law, x);
+                if x[0] > 0.45 {
+                    u.iter_mut().for_each(|v| *v *= 0.2);
+                }
+                u
+            };
+            let run = |wide: bool, volume: usize| {
+                set_wide_registers(wide);
+                let du = if volume == 0 {
+                    let mut dg = Dg::new(&mesh, law, Hllc::default(), WeakForm, bcs(), params).unwrap();
+                    let u = dg.project(jump);
+                    let mut du = vec![[0.0; NV]; u.len()];
+                    dg.rhs(&u, 0.0, &mut du).unwrap();
+                    du
+                } else if volume == 2 {
+                    let vol =
+                        SubcellBlending::new(WeakForm, Hllc::default(), HennemannGassner::new(DensityTimesPressure));
+                    let mut dg = Dg::new(&mesh, law, Hllc::default(), vol, bcs(), params).unwrap();
+                    let u = dg.project(jump);
+                    let mut du = vec![[0.0; NV]; u.len()];
+                    dg.rhs(&u, 0.0, &mut du).unwrap();
+                    du
+                } else {
+                    let vol =
+                        SubcellBlending::new(FluxDifferencing(Ranocha), Rusanov, FixedBlending::new(0.4).unwrap());
+                    let mut dg = Dg::new(&mesh, law, Rusanov, vol, bcs(), params).unwrap();
+                    let u = dg.project(jump);
+                    let mut du = vec![[0.0; NV]; u.len()];
+                    dg.rhs(&u, 0.0, &mut du).unwrap();
+                    du
+                };
+                set_wide_registers(true);
+                du
+            };
+            // Subcell blending is a Gauss–Lobatto scheme (Gauss–Legendre refuses it).
+            let volumes = if nodes == NodeSet::GaussLobatto { 0..3 } else { 0..1 };
+            for volume in volumes {
+                let case = format!("D = {D}, N = {degree}, {nodes:?}, walls, volume term {volume}");
+                assert_bitwise(&run(true, volume), &run(false, volume), &case);
+            }
+        }
+        let _switch = SWITCH.lock().unwrap_or_else(|e| e.into_inner());
+        for degree in [2, 5] {
+            both::<2, 4>(degree, NodeSet::GaussLobatto);
+        }
+        both::<2, 4>(3, NodeSet::GaussLegendre);
+        both::<3, 5>(2, NodeSet::GaussLobatto);
     }
 
     /// The same for Navier–Stokes (the viscous operator's gradient and
@@ -726,6 +799,7 @@ mod tests {
             };
             assert_bitwise(&run(true), &run(false), &format!("D = {D}, N = {degree}, {scheme}"));
         }
+        let _switch = SWITCH.lock().unwrap_or_else(|e| e.into_inner());
         for scheme in [ViscousScheme::Br1, ViscousScheme::Ldg] {
             both::<2, 4>(3, scheme);
             both::<2, 4>(6, scheme);

@@ -113,6 +113,7 @@ pub(crate) fn vectorised<J: VectorJob>(job: J) -> J::Output {
 /// Whether [`vectorised`] takes its AVX2 and FMA path (x86-64 processors that
 /// have both, unless [`set_wide_registers`] turned it off).
 #[inline(always)]
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 pub(crate) fn wide_registers() -> bool {
     #[cfg(target_arch = "x86_64")]
     {

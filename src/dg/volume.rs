@@ -198,8 +198,8 @@ impl<const D: usize, const NV: usize, L: ConservationLaw<D, NV>> VolumeIntegral<
 /// [`ConservationLaw::flux_contravariant`] each) go to a line buffer; the
 /// direction-0 term of each node of the line is a dot product accumulated
 /// in registers, and the term of direction $d \ge 1$ adds
-/// $s\,C_{i m_d}$ times the whole buffer to the parallel line $i$ steps
-/// away along $d$ (a contiguous update). No store waits on the one before
+/// $s\,C_{i m_d}$ times the whole buffer to the parallel line at index $i$
+/// along $d$ (the buffer's line sits at index $m_d$; a contiguous update). No store waits on the one before
 /// it, as a node-by-node scatter along direction 0 does.
 #[inline(always)]
 pub(crate) fn scatter_nodal_fluxes<const D: usize, const NV: usize, L: ConservationLaw<D, NV>, N: LineLength>(

@@ -327,6 +327,11 @@ fn states_are_checked_with_errors_naming_them() {
     assert!(e.check_state(&[1.0, 3.0, 4.0, 12.5]).unwrap_err().reason.contains("pressure")); // p = 0 exactly
     assert!(e.check_state(&[1.0, 3.0, 4.0, 12.5 * (1.0 + 1e-12)]).is_ok());
     assert!(e.check_state(&[1.0, f64::INFINITY, 0.0, 1.0]).unwrap_err().reason.contains("finite"));
+    // A dual-number state is admissible only if every derivative part is finite too.
+    let dual = |eps: f64| [Dual64::new(1.0, eps), Dual64::from(0.0), Dual64::from(0.0), Dual64::from(3.0)];
+    assert!(e.check_state(&dual(1.0)).is_ok());
+    assert!(e.check_state(&dual(f64::NAN)).unwrap_err().reason.contains("finite"));
+    assert!(e.check_state(&dual(f64::INFINITY)).unwrap_err().reason.contains("finite"));
     assert!(e.sound_speed(&bad).is_err());
     let good: [f64; 4] = prim(&e, 1.2, [10.0, 0.0], 1e5);
     assert!((e.sound_speed(&good).unwrap() - (1.4f64 * 1e5 / 1.2).sqrt()).abs() < 1e-9);

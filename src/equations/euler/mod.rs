@@ -413,10 +413,12 @@ impl<const D: usize, const NV: usize> ConservationLaw<D, NV> for Euler<D> {
     fn check_state<T: Real>(&self, u: &[T; NV]) -> Result<(), StateError> {
         // p > 0 with ρ > 0 is 2ρ(ρE) > |ρv|²: no division on the fast path. A state
         // that fails it gets the exact checks of `primitive`, which name the reason.
-        // v - v is +0 for a finite v and NaN otherwise: one sum, no branch per value.
-        let zero = u.iter().fold(0.0, |acc, v| acc + (v.value() - v.value()));
+        // v - v is zero for a finite v and NaN otherwise (in every derivative part of
+        // a dual number too): one sum and one finiteness test, no branch per value.
+        #[allow(clippy::eq_op)] // v - v on purpose: it is the finiteness test
+        let zero = u.iter().fold(T::c(0.0), |acc, &v| acc + (v - v));
         let (rho, m2) = (u[0].value(), (1..=D).map(|d| u[d].value() * u[d].value()).sum::<f64>());
-        if zero == 0.0 && rho > 0.0 && 2.0 * rho * u[D + 1].value() > m2 {
+        if zero.is_finite() && rho > 0.0 && 2.0 * rho * u[D + 1].value() > m2 {
             return Ok(());
         }
         self.primitive(u).map(|_| ())
