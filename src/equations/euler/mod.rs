@@ -371,7 +371,7 @@ impl<const D: usize, const NV: usize> ConservationLaw<D, NV> for Euler<D> {
         std::array::from_fn(|i| if i == D + 1 { "total_energy" } else { names[i] })
     }
 
-    /// One division: the pressure from $1/\rho$ ([`pressure_and_inverse_density`]).
+    /// One division: the pressure from $1/\rho$ (`pressure_and_inverse_density`).
     #[inline(always)]
     fn flux<T: Real>(&self, u: &[T; NV], n: &[T; D]) -> [T; NV] {
         let (p, inv) = pressure_and_inverse_density::<T, D, NV>(self.gamma(), u);
