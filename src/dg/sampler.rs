@@ -20,6 +20,11 @@
 //!    the interpolant $\mathbf u(\boldsymbol\xi) = \sum_i \mathbf u_i\,\ell_i(\boldsymbol\xi)$,
 //!    which is how the DGSEM represents it (Kopriva 2009, ch. 5).
 //!
+//! At degree 0 the single node (the element centre) cannot describe the
+//! element, so the map is the multilinear one of its $2^D$ vertices
+//! ([`MeshGeometry::corners`](crate::mesh::MeshGeometry::corners); nodes
+//! $\pm 1$ in each direction) and the solution is the element's constant.
+//!
 //! The bounding boxes contain straight-sided elements exactly; they are
 //! enlarged by $10^{-9}$ of the domain size so points on faces are found.
 //! Lookups allocate nothing. Points are located in the mesh's physical
@@ -43,10 +48,16 @@ pub struct Location<const D: usize> {
 /// nodal fields there (see the module documentation).
 #[derive(Clone, Debug)]
 pub struct Sampler<const D: usize> {
-    n: usize,
-    basis: LagrangeBasis,
-    /// Differentiation matrix $D_{mj} = \ell_j'(\xi_m)$.
+    /// The solution's basis (one direction).
+    field: LagrangeBasis,
+    /// Nodes of a nodal field: `u.len()` must be this.
+    n_nodes: usize,
+    /// The element map's basis (one direction): the solution's, or at degree 0
+    /// the linear one on $\pm 1$.
+    map: LagrangeBasis,
+    /// Differentiation matrix of `map`, $D_{mj} = \ell_j'(\xi_m)$.
     dmat: DenseMatrix,
+    /// The map's node coordinates, element-major.
     x: Vec<[f64; D]>,
     boxes: Vec<[[f64; D]; 2]>,
     lower: [f64; D],
@@ -61,9 +72,14 @@ impl<const D: usize> Sampler<D> {
     /// A sampler for the nodes of `dg`.
     pub fn new(dg: &DgSpace<D>) -> Self {
         let ops = dg.operators();
-        let n = ops.n();
-        let nn = dg.nodes_per_element();
-        let x = dg.node_coordinates().to_vec();
+        // At degree 0 the element map is the multilinear one of the vertices.
+        let (map, x) = if ops.n() == 1 {
+            let linear = LagrangeBasis::new(&[-1.0, 1.0]).expect("two distinct nodes");
+            (linear, dg.geometry().corners().to_vec())
+        } else {
+            (ops.basis.clone(), dg.node_coordinates().to_vec())
+        };
+        let nn = map.len().pow(D as u32);
         // Bounding boxes of points that reach the faces (on Gauss-Legendre
         // nodes the nodes themselves stop short of them).
         let outline = if dg.interpolates_faces() { dg.closed_point_coordinates() } else { x.clone() };
@@ -124,7 +140,9 @@ impl<const D: usize> Sampler<D> {
             items.extend_from_slice(l);
             starts.push(items.len());
         }
-        Self { n, basis: ops.basis.clone(), dmat: ops.d.clone(), x, boxes, lower, cell, dims, starts, items }
+        let dmat = map.differentiation_matrix();
+        let (field, n_nodes) = (ops.basis.clone(), dg.n_nodes());
+        Self { field, n_nodes, map, dmat, x, boxes, lower, cell, dims, starts, items }
     }
 
     /// The element containing `x` and the reference coordinates there, or
@@ -151,33 +169,30 @@ impl<const D: usize> Sampler<D> {
         })
     }
 
-    /// Lagrange weights and their derivatives at the reference coordinates.
-    fn weights(&self, xi: &[f64; D]) -> ([[f64; MAX_DEGREE + 1]; D], [[f64; MAX_DEGREE + 1]; D]) {
-        let n = self.n;
-        let mut l = [[0.0; MAX_DEGREE + 1]; D];
+    /// The map's Lagrange weights and their derivatives at the reference coordinates.
+    fn map_weights(&self, xi: &[f64; D]) -> ([[f64; MAX_DEGREE + 1]; D], [[f64; MAX_DEGREE + 1]; D]) {
+        let n = self.map.len();
+        let l = lagrange_weights(&self.map, xi);
         let mut dl = [[0.0; MAX_DEGREE + 1]; D];
         for d in 0..D {
-            let (ld, dld) = (&mut l[d], &mut dl[d]);
-            self.basis.eval_into(xi[d], &mut ld[..n]);
             // ℓ_j'(ξ) = Σ_m D_mj ℓ_m(ξ).
             for m in 0..n {
                 for j in 0..n {
-                    dld[j] += self.dmat.get(m, j) * ld[m];
+                    dl[d][j] += self.dmat.get(m, j) * l[d][m];
                 }
             }
         }
         (l, dl)
     }
 
-    /// $\sum_i f(i)\,w(i)$ over the tensor nodes of element `e` with the
+    /// $\sum_i f(i)\,w(i)$ over the $n^D$ tensor nodes of element `e` with the
     /// product weight of direction-wise factors `w[d]`.
     fn contract<const K: usize>(
-        &self,
+        n: usize,
         e: usize,
         w: &[&[f64; MAX_DEGREE + 1]; D],
         f: impl Fn(usize) -> [f64; K],
     ) -> [f64; K] {
-        let n = self.n;
         let (n1, n2) = (if D > 1 { n } else { 1 }, if D > 2 { n } else { 1 });
         let base = e * n.pow(D as u32);
         let mut acc = [0.0; K];
@@ -211,12 +226,13 @@ impl<const D: usize> Sampler<D> {
         let floor = 64.0 * f64::EPSILON * scale;
         let inside = |xi: &[f64; D]| xi.iter().all(|v| v.abs() <= 1.0 + 1e-10);
         for _ in 0..50 {
-            let (l, dl) = self.weights(&xi);
-            let pos = self.contract(e, &std::array::from_fn(|d| &l[d]), |i| self.x[i]);
+            let (l, dl) = self.map_weights(&xi);
+            let n = self.map.len();
+            let pos = Self::contract(n, e, &std::array::from_fn(|d| &l[d]), |i| self.x[i]);
             // Column d of the Jacobian: the coordinates contracted with ℓ' in direction d.
             let jac: [[f64; D]; D] = std::array::from_fn(|d| {
                 let w: [&[f64; MAX_DEGREE + 1]; D] = std::array::from_fn(|k| if k == d { &dl[k] } else { &l[k] });
-                self.contract(e, &w, |i| self.x[i])
+                Self::contract(n, e, &w, |i| self.x[i])
             });
             let r: [f64; D] = std::array::from_fn(|c| pos[c] - target[c]);
             if r.iter().all(|v| v.abs() <= floor) {
@@ -239,7 +255,7 @@ impl<const D: usize> Sampler<D> {
     }
 
     fn check_len(&self, got: usize) -> Result<(), DgError> {
-        let expected = self.x.len();
+        let expected = self.n_nodes;
         if got == expected { Ok(()) } else { Err(DgError::SizeMismatch { what: "u", expected, got }) }
     }
 
@@ -260,8 +276,8 @@ impl<const D: usize> Sampler<D> {
                 reason: format!("{:?} is not in the reference element [-1, 1]^{D}", at.reference),
             });
         }
-        let (l, _) = self.weights(&at.reference);
-        Ok(self.contract(at.element, &std::array::from_fn(|d| &l[d]), |i| u[i]))
+        let l = lagrange_weights(&self.field, &at.reference);
+        Ok(Self::contract(self.field.len(), at.element, &std::array::from_fn(|d| &l[d]), |i| u[i]))
     }
 
     /// The nodal field `u` at `x`, or `None` outside the mesh; an error if `u`
@@ -271,6 +287,15 @@ impl<const D: usize> Sampler<D> {
         let Some(at) = self.locate(x) else { return Ok(None) };
         self.evaluate(u, &at).map(Some)
     }
+}
+
+/// The Lagrange weights of `basis` in each direction at `xi`.
+fn lagrange_weights<const D: usize>(basis: &LagrangeBasis, xi: &[f64; D]) -> [[f64; MAX_DEGREE + 1]; D] {
+    let mut l = [[0.0; MAX_DEGREE + 1]; D];
+    for d in 0..D {
+        basis.eval_into(xi[d], &mut l[d][..basis.len()]);
+    }
+    l
 }
 
 /// Solves the $D\times D$ system $J s = r$ (`jac[d]` is column `d`) with

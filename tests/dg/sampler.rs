@@ -155,3 +155,42 @@ fn points_are_found_in_small_elements_far_from_the_origin() {
         assert!(s.locate(&x).is_some(), "{x:?} not located");
     }
 }
+
+/// Degree 0: the single node (the element centre) cannot describe the element,
+/// so points are located by the multilinear map of its vertices, the same map
+/// as degree 1 on these straight-sided meshes, and the value is the element's
+/// constant, on both node sets. Before the fix every point was "outside".
+#[test]
+fn degree_zero_locates_points_by_the_vertices_and_returns_the_element_constant() {
+    use kinspray::dg::{DgSpace, NodeSet};
+    fn check<const D: usize>(mesh: &UnstructuredMesh<D>, seed: u64) {
+        let linear = Sampler::new(&DgSpace::new(mesh, DgParams { degree: 1, ..Default::default() }).unwrap());
+        for nodes in [NodeSet::GaussLobatto, NodeSet::GaussLegendre] {
+            let space = DgSpace::new(mesh, DgParams { degree: 0, nodes, ..Default::default() }).unwrap();
+            let s = Sampler::new(&space);
+            let u: Vec<[f64; 1]> = (0..space.n_elements()).map(|e| [e as f64]).collect();
+            for x in points::<D>(300, 0.0, 1.0, seed) {
+                let at = s.locate(&x).unwrap_or_else(|| panic!("D = {D}, {nodes:?}: {x:?} not located"));
+                let expected = linear.locate(&x).expect("inside");
+                assert_eq!(at.element, expected.element, "D = {D}, {nodes:?}: {x:?}");
+                assert!(
+                    (0..D).all(|d| (at.reference[d] - expected.reference[d]).abs() <= 1e-12),
+                    "D = {D}, {nodes:?}: {x:?} at {:?}, degree 1 {:?}",
+                    at.reference,
+                    expected.reference
+                );
+                assert_eq!(s.sample(&u, &x).unwrap(), Some([at.element as f64]));
+            }
+            // The element centre (the node) and the corners are found too.
+            assert!(space.node_coordinates().iter().all(|x| s.locate(x).is_some()));
+            assert!(s.locate(&[0.0; D]).is_some() && s.locate(&[1.0; D]).is_some());
+        }
+    }
+    check(&CartesianMesh::<1>::cube(0.0, 1.0, 17, false).build().unwrap(), 11);
+    let mut mesh2 = CartesianMesh::<2>::cube(0.0, 1.0, 6, true).build().unwrap();
+    mesh2.perturb(0.25, 5).unwrap();
+    check(&mesh2, 12);
+    let mut mesh3 = CartesianMesh::<3>::cube(0.0, 1.0, 3, true).build().unwrap();
+    mesh3.perturb(0.2, 9).unwrap();
+    check(&mesh3, 13);
+}

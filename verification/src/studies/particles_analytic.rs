@@ -88,30 +88,50 @@ impl NozzleRun {
 
 /// Runs `n` particles of diameter `d` through the AD nozzle and jet (exact, or
 /// tabulated on 2048 nodes per side), with the nozzle walls, the substrate and
-/// the backplate as surfaces.
+/// the backplate as surfaces, with adaptive steps at tolerance 1e-6.
 fn nozzle_run<V: ViscosityLaw>(viscosity: V, drag: DragModel, d: f64, n: usize, tabulated: bool) -> NozzleRun {
+    nozzle_run_with(viscosity, drag, d, n, tabulated, adaptive(1e-6))
+}
+
+/// [`nozzle_run`] with the given integrator settings.
+fn nozzle_run_with<V: ViscosityLaw>(
+    viscosity: V,
+    drag: DragModel,
+    d: f64,
+    n: usize,
+    tabulated: bool,
+    integrator: AbmParams,
+) -> NozzleRun {
     let exact = ad_nozzle(viscosity);
     let mut walls = target();
     walls.extend(exact.walls());
     if tabulated {
-        run_through(&exact.tabulate(2048).expect("valid nozzle"), &walls, drag, d, n)
+        run_through(&exact.tabulate(2048).expect("valid nozzle"), &walls, drag, d, n, integrator)
     } else {
-        run_through(&exact, &walls, drag, d, n)
+        run_through(&exact, &walls, drag, d, n, integrator)
     }
 }
 
-fn run_through<F: FlowField<2>>(field: &F, walls: &[Wall], drag: DragModel, d: f64, n: usize) -> NozzleRun {
+fn run_through<F: FlowField<2>>(
+    field: &F,
+    walls: &[Wall],
+    drag: DragModel,
+    d: f64,
+    n: usize,
+    integrator: AbmParams,
+) -> NozzleRun {
     // As in the AD study: 10.6 mm ahead of the throat, in the channel; the first
     // ten evenly spaced from the axis to 25 um off the wall, the rest random.
     let points = inject_on_segment([-10.6e-3, 0.0], [-10.6e-3, 2.45e-3], n, 10.min(n), 2021);
     let starts = at_gas_state(field, &points).expect("injection inside the nozzle");
     let params = TrackerParams {
         drag,
-        integrator: adaptive(1e-6),
+        integrator,
         t_max: 1e-3,
         domain_lower: [-12e-3, -10e-3],
         domain_upper: [12e-3, 10e-3],
-        // Half the throat half-height: no step jumps over the turn into the constriction.
+        // Half the throat half-height: no adaptive step jumps over the turn into
+        // the constriction (fixed steps are the caller's choice).
         max_travel: 0.1e-3,
         ..Default::default()
     };
@@ -297,9 +317,29 @@ fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
         let _ = writeln!(md, "| {threads} | {wall:.1} | {steps} | {:.3e} | {frac:.4} |", steps as f64 / wall);
         rows.push(json!({"kind": "scale", "particles": 1u64 << 20, "threads": threads, "wall_time": wall, "particle_steps": steps, "hit_fraction": frac}));
     }
+    // Fixed steps (the tracker's block path, `AdamsFixedBatch`) against the adaptive run above.
+    md.push_str("\n### Fixed steps on the same case (4096 particles)\n\nABM4 PECE with a constant step h (`StepControl::Fixed`: the tracker's block path, `AdamsFixedBatch`, constant weights, RK4 start-up) against the adaptive run above (tolerance 1e-6, `max_travel` 0.1 mm). The fixed step must resolve the fastest part of the flight (the throat and jet), so the slow channel takes many more steps than adaptive steps do. Wall time on the default rayon pool.\n\n| steps | particle-steps per particle | wall time (s) | cost per particle-step (s) | mean v_n (m/s) | hit fraction |\n|---|---:|---:|---:|---:|---:|\n");
+    let fixed_row = |name: String, run: &NozzleRun, md: &mut String| {
+        let per = run.steps as f64 / 4096.0;
+        let cost = run.wall_time / run.steps as f64;
+        let _ = writeln!(
+            md,
+            "| {name} | {per:.0} | {:.2} | {cost:.2e} | {:.4} | {:.4} |",
+            run.wall_time,
+            run.mean_normal_velocity,
+            run.hit_fraction()
+        );
+    };
+    fixed_row("adaptive, tolerance 1e-6".into(), &tab, &mut md);
+    for h in [4e-7, 2e-7, 1e-7, 5e-8] {
+        let integrator = AbmParams { control: StepControl::Fixed { h }, ..Default::default() };
+        let run = nozzle_run_with(Keyes::AIR, DragModel::Loth, 1e-6, 4096, true, integrator);
+        fixed_row(format!("fixed, h = {h:.0e} s"), &run, &mut md);
+        rows.push(json!({"kind": "fixed-step", "particles": 4096, "h": h, "wall_time": run.wall_time, "particle_steps": run.steps, "mean_normal_velocity": run.mean_normal_velocity, "hit_fraction": run.hit_fraction()}));
+    }
     (md, rows, plots)
 }
 
-const PARTICLES_INTRO: &str = "The Lagrangian tracker (ABM4 PECE through `AdamsBatch`) on flows with known \
+const PARTICLES_INTRO: &str = "The Lagrangian tracker (ABM4 PECE through `AdamsBatch`, through `AdamsFixedBatch` for fixed steps) on flows with known \
 answers, and the sensitivity of impact velocity to the drag and viscosity law in the cheapest (analytic) \
 nozzle-and-jet field.";
