@@ -69,8 +69,8 @@ pub struct MeshGeometry<const D: usize> {
     /// Coordinates of each boundary-face node.
     pub(crate) boundary_x: Vec<[f64; D]>,
     /// Degree 0 only: the $2^D$ vertices of each element in tensor order
-    /// (element-major), for output of the cells; empty at degree ≥ 1, where
-    /// the nodes include the corners.
+    /// (element-major), for output of the cells and for point location
+    /// (`dg::Sampler`); empty at degree ≥ 1, where the nodes include the corners.
     pub(crate) corners: Vec<[f64; D]>,
 }
 

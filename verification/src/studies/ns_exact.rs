@@ -84,5 +84,8 @@ for N = 1–3 after 2e6 iterations; it now converges in under a minute). Known f
 LDG's Becker shock at N = 4 converges at 4.73–4.79 (its Dirichlet data are far from the shock: the penalty changes \
 its errors by about 0.1 %, not its order; the pairwise orders rise, 4.68 → 4.79), and LDG's Poiseuille flow at N = 3 at 3.69 in momentum \
 (pairwise 3.49 → 3.89: 2 elements across are pre-asymptotic, and from 12 across the error meets the steady \
-tolerance). Open and unexplained: Becker's shock at N = 2 converges at 2.6–2.8 in L2(ρ) and L2(ρE) with both \
-schemes on 32 → 128 elements (N = 1, 3, 4 reach N + 1 with BR1).";
+tolerance). Slow convergence: Becker's shock at N = 2 converges at 2.6–2.8 in L2(ρ) and L2(ρE) with both \
+schemes on 32 → 128 elements (N = 1, 3, 4 reach N + 1 with BR1). Run further (2026-12-25, `becker_errors`), \
+the pairwise orders keep rising to 1024 elements: with BR1 L2(ρ) 2.64, 2.71, 2.76, 2.80, 2.84, \
+L2(ρu) 2.78, 2.88, 2.94, 2.97, 2.98 and L2(ρE) 2.69, 2.78, 2.83, 2.87, 2.89 from 32 → 64 to 512 → 1024 (LDG alike: 2.50 → 2.86, 2.79 → 2.98, 2.60 → 2.90): pre-asymptotic, it seems, rather than an order lost, but the slow \
+rise (about 0.05 per doubling, slowing: ρu 2.97 → 2.98) is not explained.";

@@ -299,8 +299,8 @@ fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
     // (d) Scale: 2^20 particles, 1 um, Loth drag, Keyes viscosity, on 1 and 2 threads.
     // The tabulated field against the exact one (4096 particles): same statistics to the tolerance.
     let (exact, tab) = (
-        nozzle_run(Keyes::AIR, DragModel::Loth, 1e-6, 4096, false),
-        nozzle_run(Keyes::AIR, DragModel::Loth, 1e-6, 4096, true),
+        nozzle_run(Keyes::AIR, DragModel::Loth, 1e-6, FIXED_STEP_PARTICLES, false),
+        nozzle_run(Keyes::AIR, DragModel::Loth, 1e-6, FIXED_STEP_PARTICLES, true),
     );
     let (v_exact, f_exact, v_tab, f_tab) =
         (exact.mean_normal_velocity, exact.hit_fraction(), tab.mean_normal_velocity, tab.hit_fraction());
@@ -320,7 +320,7 @@ fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
     // Fixed steps (the tracker's block path, `AdamsFixedBatch`) against the adaptive run above.
     md.push_str("\n### Fixed steps on the same case (4096 particles)\n\nABM4 PECE with a constant step h (`StepControl::Fixed`: the tracker's block path, `AdamsFixedBatch`, constant weights, RK4 start-up) against the adaptive run above (tolerance 1e-6, `max_travel` 0.1 mm). The fixed step must resolve the fastest part of the flight (the throat and jet), so the slow channel takes many more steps than adaptive steps do. Wall time on the default rayon pool.\n\n| steps | particle-steps per particle | wall time (s) | cost per particle-step (s) | mean v_n (m/s) | hit fraction |\n|---|---:|---:|---:|---:|---:|\n");
     let fixed_row = |name: String, run: &NozzleRun, md: &mut String| {
-        let per = run.steps as f64 / 4096.0;
+        let per = run.steps as f64 / FIXED_STEP_PARTICLES as f64;
         let cost = run.wall_time / run.steps as f64;
         let _ = writeln!(
             md,
@@ -333,12 +333,15 @@ fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
     fixed_row("adaptive, tolerance 1e-6".into(), &tab, &mut md);
     for h in [4e-7, 2e-7, 1e-7, 5e-8] {
         let integrator = AbmParams { control: StepControl::Fixed { h }, ..Default::default() };
-        let run = nozzle_run_with(Keyes::AIR, DragModel::Loth, 1e-6, 4096, true, integrator);
+        let run = nozzle_run_with(Keyes::AIR, DragModel::Loth, 1e-6, FIXED_STEP_PARTICLES, true, integrator);
         fixed_row(format!("fixed, h = {h:.0e} s"), &run, &mut md);
-        rows.push(json!({"kind": "fixed-step", "particles": 4096, "h": h, "wall_time": run.wall_time, "particle_steps": run.steps, "mean_normal_velocity": run.mean_normal_velocity, "hit_fraction": run.hit_fraction()}));
+        rows.push(json!({"kind": "fixed-step", "particles": FIXED_STEP_PARTICLES, "h": h, "wall_time": run.wall_time, "particle_steps": run.steps, "mean_normal_velocity": run.mean_normal_velocity, "hit_fraction": run.hit_fraction()}));
     }
     (md, rows, plots)
 }
+
+/// Particles of the exact-against-tabulated comparison and of the fixed-step table.
+const FIXED_STEP_PARTICLES: usize = 4096;
 
 const PARTICLES_INTRO: &str = "The Lagrangian tracker (ABM4 PECE through `AdamsBatch`, through `AdamsFixedBatch` for fixed steps) on flows with known \
 answers, and the sensitivity of impact velocity to the drag and viscosity law in the cheapest (analytic) \
