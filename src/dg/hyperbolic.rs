@@ -624,7 +624,10 @@ where
 mod tests {
     use super::HyperbolicOperator;
     use crate::dg::kernel::{set_wide_registers, wide_registers};
-    use crate::dg::{BoundaryConditions, Dg, DgParams, FluxDifferencing, NodeSet, Parallelism, WeakForm};
+    use crate::dg::{
+        BoundaryConditions, Dg, DgParams, FluxDifferencing, NodeSet, Parallelism, Semidiscretization, SpatialOperator,
+        WeakForm,
+    };
     use crate::equations::{ConservationLaw, Euler, Primitive};
     use crate::gas::IdealGas;
     use crate::mesh::CartesianMesh;
@@ -646,17 +649,38 @@ mod tests {
     /// such tests running in parallel cannot change each other's path.
     static SWITCH: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
-    fn assert_bitwise<const NV: usize>(wide: &[[f64; NV]], narrow: &[[f64; NV]], case: &str) {
-        for (i, (a, b)) in wide.iter().zip(narrow).enumerate() {
+    /// The right-hand side of `semi` at t = 0 at the projection of `init`.
+    fn rhs_at<const D: usize, const NV: usize, H: SpatialOperator<D, NV>>(
+        mut semi: Semidiscretization<D, NV, H>,
+        init: impl Fn(&[f64; D]) -> [f64; NV],
+    ) -> Vec<[f64; NV]> {
+        let u = semi.project(init);
+        let mut du = vec![[0.0; NV]; u.len()];
+        semi.rhs(&u, 0.0, &mut du).unwrap();
+        du
+    }
+
+    /// `rhs()` built and evaluated on the AVX2/FMA path and on the as-built
+    /// path, compared bitwise (on a processor without AVX2 both runs take the
+    /// as-built path and the comparison says nothing more than determinism).
+    fn assert_paths_agree<const NV: usize>(case: &str, rhs: impl Fn() -> Vec<[f64; NV]>) {
+        let on = |wide: bool| {
+            set_wide_registers(wide);
+            let du = rhs();
+            set_wide_registers(true);
+            du
+        };
+        let (wide, narrow) = (on(true), on(false));
+        assert_eq!(wide.len(), narrow.len(), "{case}");
+        for (i, (a, b)) in wide.iter().zip(&narrow).enumerate() {
             for k in 0..NV {
                 assert_eq!(a[k].to_bits(), b[k].to_bits(), "{case}, node {i}, variable {k}");
             }
         }
     }
 
-    /// The right-hand side through `vectorised` on its AVX2/FMA path and on
-    /// the as-built path, bitwise (on a processor without AVX2 both runs take
-    /// the as-built path and the test says nothing more than determinism).
+    /// The Euler right-hand side through `vectorised`, weak and split form,
+    /// both node sets, periodic perturbed meshes.
     #[test]
     fn the_wide_register_path_is_bitwise_the_as_built_one() {
         fn both<const D: usize, const NV: usize>(degree: usize, nodes: NodeSet, split: bool)
@@ -667,26 +691,16 @@ mod tests {
             mesh.perturb(0.2, 5).unwrap();
             let law = Euler::<D>::new(IdealGas::AIR);
             let params = DgParams { degree, parallelism: Parallelism::Serial, nodes };
-            let run = |wide: bool| {
-                set_wide_registers(wide);
-                let du = if split {
+            let init = |x: &[f64; D]| state(&law, x);
+            assert_paths_agree(&format!("D = {D}, N = {degree}, {nodes:?}, split {split}"), || {
+                let bcs = BoundaryConditions::new();
+                if split {
                     let vol = FluxDifferencing(Ranocha);
-                    let mut dg = Dg::new(&mesh, law, Hllc::default(), vol, BoundaryConditions::new(), params).unwrap();
-                    let u = dg.project(|x| state(&law, x));
-                    let mut du = vec![[0.0; NV]; u.len()];
-                    dg.rhs(&u, 0.0, &mut du).unwrap();
-                    du
+                    rhs_at(Dg::new(&mesh, law, Hllc::default(), vol, bcs, params).unwrap(), init)
                 } else {
-                    let mut dg = Dg::new(&mesh, law, Rusanov, WeakForm, BoundaryConditions::new(), params).unwrap();
-                    let u = dg.project(|x| state(&law, x));
-                    let mut du = vec![[0.0; NV]; u.len()];
-                    dg.rhs(&u, 0.0, &mut du).unwrap();
-                    du
-                };
-                set_wide_registers(true);
-                du
-            };
-            assert_bitwise(&run(true), &run(false), &format!("D = {D}, N = {degree}, {nodes:?}"));
+                    rhs_at(Dg::new(&mesh, law, Rusanov, WeakForm, bcs, params).unwrap(), init)
+                }
+            });
         }
         let _switch = SWITCH.lock().unwrap_or_else(|e| e.into_inner());
         println!("wide registers available: {}", wide_registers());
@@ -725,39 +739,23 @@ mod tests {
                 }
                 u
             };
-            let run = |wide: bool, volume: usize| {
-                set_wide_registers(wide);
-                let du = if volume == 0 {
-                    let mut dg = Dg::new(&mesh, law, Hllc::default(), WeakForm, bcs(), params).unwrap();
-                    let u = dg.project(jump);
-                    let mut du = vec![[0.0; NV]; u.len()];
-                    dg.rhs(&u, 0.0, &mut du).unwrap();
-                    du
-                } else if volume == 2 {
-                    let vol =
-                        SubcellBlending::new(WeakForm, Hllc::default(), HennemannGassner::new(DensityTimesPressure));
-                    let mut dg = Dg::new(&mesh, law, Hllc::default(), vol, bcs(), params).unwrap();
-                    let u = dg.project(jump);
-                    let mut du = vec![[0.0; NV]; u.len()];
-                    dg.rhs(&u, 0.0, &mut du).unwrap();
-                    du
-                } else {
-                    let vol =
-                        SubcellBlending::new(FluxDifferencing(Ranocha), Rusanov, FixedBlending::new(0.4).unwrap());
-                    let mut dg = Dg::new(&mesh, law, Rusanov, vol, bcs(), params).unwrap();
-                    let u = dg.project(jump);
-                    let mut du = vec![[0.0; NV]; u.len()];
-                    dg.rhs(&u, 0.0, &mut du).unwrap();
-                    du
-                };
-                set_wide_registers(true);
-                du
-            };
             // Subcell blending is a Gauss–Lobatto scheme (Gauss–Legendre refuses it).
             let volumes = if nodes == NodeSet::GaussLobatto { 0..3 } else { 0..1 };
             for volume in volumes {
                 let case = format!("D = {D}, N = {degree}, {nodes:?}, walls, volume term {volume}");
-                assert_bitwise(&run(true, volume), &run(false, volume), &case);
+                assert_paths_agree(&case, || match volume {
+                    0 => rhs_at(Dg::new(&mesh, law, Hllc::default(), WeakForm, bcs(), params).unwrap(), jump),
+                    1 => {
+                        let fixed = FixedBlending::new(0.4).unwrap();
+                        let vol = SubcellBlending::new(FluxDifferencing(Ranocha), Rusanov, fixed);
+                        rhs_at(Dg::new(&mesh, law, Rusanov, vol, bcs(), params).unwrap(), jump)
+                    }
+                    _ => {
+                        let indicator = HennemannGassner::new(DensityTimesPressure);
+                        let vol = SubcellBlending::new(WeakForm, Hllc::default(), indicator);
+                        rhs_at(Dg::new(&mesh, law, Hllc::default(), vol, bcs(), params).unwrap(), jump)
+                    }
+                });
             }
         }
         let _switch = SWITCH.lock().unwrap_or_else(|e| e.into_inner());
@@ -772,7 +770,7 @@ mod tests {
     /// divergence element passes run through `vectorised` too), BR1 and LDG.
     #[test]
     fn the_wide_register_path_is_bitwise_the_as_built_one_for_navier_stokes() {
-        use crate::dg::{DgSpace, ParabolicOperator, Semidiscretization, ViscousScheme};
+        use crate::dg::{DgSpace, ParabolicOperator, ViscousScheme};
         use crate::equations::NavierStokes;
         use crate::gas::Sutherland;
         fn both<const D: usize, const NV: usize>(degree: usize, scheme: ViscousScheme)
@@ -786,18 +784,12 @@ mod tests {
             let euler = *ns.euler();
             let params = DgParams { degree, parallelism: Parallelism::Serial, ..Default::default() };
             let space = DgSpace::new(&mesh, params).unwrap();
-            let u = space.project(|x| state(&euler, &x.map(|v| v * 1e3)));
-            let run = |wide: bool| {
-                set_wide_registers(wide);
+            assert_paths_agree(&format!("D = {D}, N = {degree}, {scheme}"), || {
                 let hyp = HyperbolicOperator::new(&space, euler, Rusanov, WeakForm, BoundaryConditions::new()).unwrap();
                 let visc = ParabolicOperator::new(&space, ns, scheme, BoundaryConditions::new()).unwrap();
-                let mut semi = Semidiscretization::from_operator(space.clone(), hyp).with_operator(visc);
-                let mut du = vec![[0.0; NV]; u.len()];
-                semi.rhs(&u, 0.0, &mut du).unwrap();
-                set_wide_registers(true);
-                du
-            };
-            assert_bitwise(&run(true), &run(false), &format!("D = {D}, N = {degree}, {scheme}"));
+                let semi = Semidiscretization::from_operator(space.clone(), hyp).with_operator(visc);
+                rhs_at(semi, |x| state(&euler, &x.map(|v| v * 1e3)))
+            });
         }
         let _switch = SWITCH.lock().unwrap_or_else(|e| e.into_inner());
         for scheme in [ViscousScheme::Br1, ViscousScheme::Ldg] {

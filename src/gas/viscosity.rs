@@ -103,7 +103,7 @@ impl ViscosityLaw for Sutherland {
         if self.low_temperature_correction && t.value() <= 110.4 {
             return Ok(T::c(6.93873e-8) * t.max(T::c(40.0)));
         }
-        // T^{3/2} as T √T: a root instead of a general power (within an ulp of it).
+        // T^{3/2} as T √T: a root instead of a general power (within about an ulp of it).
         finite_viscosity(T::c(self.c1) * (t * t.sqrt()) / (t + T::c(self.s)), t)
     }
 }

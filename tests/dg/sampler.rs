@@ -171,14 +171,8 @@ fn degree_zero_locates_points_by_the_vertices_and_returns_the_element_constant()
             let u: Vec<[f64; 1]> = (0..space.n_elements()).map(|e| [e as f64]).collect();
             for x in points::<D>(300, 0.0, 1.0, seed) {
                 let at = s.locate(&x).unwrap_or_else(|| panic!("D = {D}, {nodes:?}: {x:?} not located"));
-                let expected = linear.locate(&x).expect("inside");
-                assert_eq!(at.element, expected.element, "D = {D}, {nodes:?}: {x:?}");
-                assert!(
-                    (0..D).all(|d| (at.reference[d] - expected.reference[d]).abs() <= 1e-12),
-                    "D = {D}, {nodes:?}: {x:?} at {:?}, degree 1 {:?}",
-                    at.reference,
-                    expected.reference
-                );
+                // The same map, boxes and Newton steps as degree 1: the same location, bitwise.
+                assert_eq!(Some(at), linear.locate(&x), "D = {D}, {nodes:?}: {x:?}");
                 assert_eq!(s.sample(&u, &x).unwrap(), Some([at.element as f64]));
             }
             // The element centre (the node) and the corners are found too.

@@ -309,7 +309,7 @@ fn particles_extra() -> (String, Vec<Value>, Vec<ExtraPlot>) {
         md,
         "On 4096 particles the exact and the tabulated field give mean impact velocities {v_exact:.4} and {v_tab:.4} m/s and hit fractions {f_exact:.4} and {f_tab:.4}. One run per thread count (wall time on this machine; see docs/performance.md).\n\n| threads | wall time (s) | particle-steps | particle-steps/s | hit fraction |\n|---:|---:|---:|---:|---:|"
     );
-    rows.push(json!({"kind": "tabulation", "particles": 4096, "mean_normal_velocity_exact": v_exact, "mean_normal_velocity_tabulated": v_tab, "hit_fraction_exact": f_exact, "hit_fraction_tabulated": f_tab}));
+    rows.push(json!({"kind": "tabulation", "particles": 4096, "mean_normal_velocity_exact": v_exact, "mean_normal_velocity_tabulated": v_tab, "hit_fraction_exact": f_exact, "hit_fraction_tabulated": f_tab, "particle_steps_tabulated": tab.steps, "wall_time_tabulated": tab.wall_time}));
     for threads in [1usize, 2] {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("thread pool");
         let run = pool.install(|| nozzle_run(Keyes::AIR, DragModel::Loth, 1e-6, 1 << 20, true));
